@@ -150,6 +150,8 @@ ModelDescription MakeModelDescription(const MeshSpec& spec, const Mesh& mesh,
                                       const std::map<std::string, MaterialSpec>& materials,
                                       const std::vector<NamedPoint>& points, const SuspensionLawMap& laws) {
   ModelDescription d;
+  d.shell_bending = spec.shell_bending == "mindlin" ? BendingKind::kMindlin : BendingKind::kDkt;
+  d.shell_junction = spec.shell_junctions == "released" ? ShellJunction::kReleased : ShellJunction::kShared;
   for (const std::string& part : mesh.part_names) {
     auto it = spec.parts.count(part) ? spec.parts.find(part) : spec.parts.find("*");
     if (it == spec.parts.end()) throw InputError(spec.where + ".parts", "mesh part '" + part + "' has no material and thickness");

@@ -43,6 +43,8 @@ struct MeshSpec {
   double max_snap_distance = 0.01;       // m
   std::map<std::string, PartSpec> parts; // part name -> material and thickness; "*" = default
   FeModelInput model;                    // springs, beams, masses, spiders, fixed points
+  std::string shell_bending = "kirchhoff";  // "kirchhoff" (DKT) or "mindlin" (shear-flexible)
+  std::string shell_junctions = "shared";   // "shared" or "released" drilling at plate junctions
   std::string where;                     // file:line of the [[mesh]] table
 };
 

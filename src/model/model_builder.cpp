@@ -33,9 +33,12 @@ class Builder {
   void PlacePoints();
   int Node(const std::string& point, const std::string& where) const;
   void PlanBeams();
+  void PlanJunctions();
   void PlanSpiders();
   void BuildPattern();
   void AssembleShells();
+  void AssembleReleasedShell(size_t t, const std::array<Vec3, 3>& corners,
+                             const ShellElementMatrices& e, double eta);
   void AssembleBeams();
   void AssembleSprings();
   void AssembleMasses();
@@ -50,6 +53,8 @@ class Builder {
   std::vector<std::string> owner_;
   struct Segment { int n1, n2; size_t beam; };
   std::vector<Segment> segments_;
+  // ShellJunction::kReleased: per triangle corner, its own drilling node, or -1 (shared).
+  std::vector<std::array<int, 3>> drill_node_;
   struct Link { int master, slave; };
   std::vector<Link> links_;  // rigid spider links, in spider order then ascending slave
   std::unique_ptr<BlockPattern> pattern_;
@@ -164,6 +169,16 @@ void Builder::BuildPattern() {
       graph_.Join(tri[i], tri[(i + 1) % 3]);
     }
     graph_.LabelPart(tri[0], mesh_.triangle_part[t]);  // one corner: the triangle is connected
+    if (drill_node_.empty()) continue;
+    for (int i = 0; i < 3; ++i) {
+      const int a = drill_node_[t][i];
+      if (a < 0) continue;
+      graph_.Join(a, tri[i]);
+      for (int j = 0; j < 3; ++j) {
+        couple(a, tri[j]);
+        if (drill_node_[t][j] >= 0 && j != i) couple(a, drill_node_[t][j]);
+      }
+    }
   }
   for (const Segment& s : segments_) {
     couple(s.n1, s.n2);
@@ -215,9 +230,14 @@ void Builder::AssembleShells() {
     ShellSection section{prop.material.youngs_modulus, prop.material.poisson_ratio,
                          prop.material.density, prop.thickness};
     section.membrane = desc_.shell_membrane;
-    const ShellElementMatrices e =
-        ShellTriangle({nodes_[tri[0]], nodes_[tri[1]], nodes_[tri[2]]}, section);
+    section.bending = desc_.shell_bending;
+    const std::array<Vec3, 3> corners = {nodes_[tri[0]], nodes_[tri[1]], nodes_[tri[2]]};
+    const ShellElementMatrices e = ShellTriangle(corners, section);
     const double eta = prop.material.loss_factor;
+    if (!drill_node_.empty() && *std::max_element(drill_node_[t].begin(), drill_node_[t].end()) >= 0) {
+      AssembleReleasedShell(t, corners, e, eta);
+      continue;
+    }
     for (int j = 0; j < 3; ++j) {
       for (int i = 0; i < 3; ++i) {
         const auto block = e.stiffness.block<6, 6>(6 * i, 6 * j);
@@ -226,6 +246,53 @@ void Builder::AssembleShells() {
       }
       for (int d = 0; d < 6; ++d) mass_diag_[6 * tri[j] + d] += e.lumped_mass(6 * j + d);
     }
+  }
+}
+
+// Corner i with its own drilling node a_i: the element's rotation vector (global axes) is
+// P r + n rho_i, with r the node's rotation, P = I - n n^T and rho_i DOF rz of node a_i. So the
+// element's 6-vector at corner i is A_i [u; r] + B_i rho_i, A_i = diag(I, P), B_i = [0; n].
+void Builder::AssembleReleasedShell(size_t t, const std::array<Vec3, 3>& corners,
+                                    const ShellElementMatrices& e, double eta) {
+  const auto& tri = mesh_.triangles[t];
+  const Eigen::Matrix3d frame = ShellLocalFrame(corners, nullptr);
+  const Eigen::Vector3d n = frame.row(2).transpose();
+  std::array<Eigen::Matrix<double, 6, 6>, 3> a;
+  std::array<Eigen::Matrix<double, 6, 1>, 3> b;
+  for (int i = 0; i < 3; ++i) {
+    a[i].setIdentity();
+    b[i].setZero();
+    if (drill_node_[t][i] < 0) continue;
+    a[i].block<3, 3>(3, 3) -= n * n.transpose();
+    b[i].segment<3>(3) = n;
+  }
+  auto add = [&](int r, int c, const Eigen::Matrix<double, 6, 6>& block) {
+    pattern_->Add(r, c, block, 1.0, kv_);
+    if (eta > 0) pattern_->Add(r, c, block, eta, cv_);
+  };
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Matrix<double, 6, 6> kij = e.stiffness.block<6, 6>(6 * i, 6 * j);
+      add(tri[i], tri[j], a[i].transpose() * kij * a[j]);
+      const int ai = drill_node_[t][i], aj = drill_node_[t][j];
+      Eigen::Matrix<double, 6, 6> block = Eigen::Matrix<double, 6, 6>::Zero();
+      if (aj >= 0) {
+        block.col(5) = a[i].transpose() * kij * b[j];
+        add(tri[i], aj, block);
+      }
+      if (ai >= 0) {
+        block.setZero();
+        block.row(5) = b[i].transpose() * kij * a[j];
+        add(ai, tri[j], block);
+      }
+      if (ai >= 0 && aj >= 0) {
+        block.setZero();
+        block(5, 5) = b[i].dot(kij * b[j]);
+        add(ai, aj, block);
+      }
+    }
+    for (int d = 0; d < 6; ++d) mass_diag_[6 * tri[j] + d] += e.lumped_mass(6 * j + d);
+    if (drill_node_[t][j] >= 0) mass_diag_[6 * drill_node_[t][j] + 5] += e.lumped_mass(6 * j + 5);
   }
 }
 
@@ -300,6 +367,49 @@ void Builder::AssembleMasses() {
     }
     used_[n] = 1;
     graph_.Label(n, m.name);
+  }
+}
+
+void Builder::PlanJunctions() {
+  if (desc_.shell_junction != ShellJunction::kReleased) return;
+  const size_t tris = mesh_.triangles.size();
+  std::vector<Vec3> normal(tris);
+  for (size_t t = 0; t < tris; ++t) {
+    const auto& tri = mesh_.triangles[t];
+    normal[t] = Normalized(Cross(nodes_[tri[1]] - nodes_[tri[0]], nodes_[tri[2]] - nodes_[tri[0]]));
+  }
+  std::vector<std::vector<std::pair<size_t, int>>> at_node(mesh_.nodes.size());  // (tri, corner)
+  for (size_t t = 0; t < tris; ++t) {
+    for (int c = 0; c < 3; ++c) at_node[mesh_.triangles[t][c]].push_back({t, c});
+  }
+  drill_node_.assign(tris, {-1, -1, -1});
+  const double same = std::cos(15.0 * 3.14159265358979323846 / 180.0);
+  for (size_t v = 0; v < at_node.size(); ++v) {
+    // Greedy clusters of (unsigned) normal directions, in triangle order: deterministic.
+    std::vector<Vec3> cluster;
+    std::vector<int> member(at_node[v].size());
+    for (size_t k = 0; k < at_node[v].size(); ++k) {
+      const Vec3& n = normal[at_node[v][k].first];
+      int found = -1;
+      for (size_t c = 0; c < cluster.size() && found < 0; ++c) {
+        if (std::abs(Dot(n, cluster[c])) >= same) found = static_cast<int>(c);
+      }
+      if (found < 0) {
+        found = static_cast<int>(cluster.size());
+        cluster.push_back(n);
+      }
+      member[k] = found;
+    }
+    if (cluster.size() < 2) continue;
+    const int first = static_cast<int>(nodes_.size());
+    for (size_t c = 0; c < cluster.size(); ++c) {
+      nodes_.push_back(nodes_[v]);
+      owner_.push_back(owner_[v]);
+    }
+    out_.junction_drilling_nodes += static_cast<int>(cluster.size());
+    for (size_t k = 0; k < at_node[v].size(); ++k) {
+      drill_node_[at_node[v][k].first][at_node[v][k].second] = first + member[k];
+    }
   }
 }
 
@@ -415,6 +525,11 @@ void Builder::ApplyFixed() {
     graph_.Ground(n);
     graph_.Label(n, f.point);
   }
+  // Drilling nodes (ShellJunction::kReleased) use rz only.
+  for (int v = static_cast<int>(nodes_.size()) - out_.junction_drilling_nodes;
+       v < static_cast<int>(nodes_.size()); ++v) {
+    for (int d = 0; d < 5; ++d) fixed_.insert(6 * v + d);
+  }
   // Nodes no element touches have neither stiffness nor mass: hold them so they stay inert.
   for (size_t n = 0; n < used_.size(); ++n) {
     if (used_[n]) continue;
@@ -444,6 +559,7 @@ void Builder::Run() {
   CheckMesh();
   PlacePoints();
   PlanBeams();
+  PlanJunctions();
   PlanSpiders();
   BuildPattern();
   AssembleShells();

@@ -73,9 +73,22 @@ struct FixSpec {
 // band, and the conditioning cost is about four digits.
 enum class SpiderMethod { kConstraint, kPenalty };
 
+// How shell drilling rotations meet where plates join at an angle (a node whose triangles'
+// normals fall into more than one direction cluster, 15 degrees apart or more).
+// kShared (default): one rotation vector per node, so the drilling rotation of one plate (OPT's
+// in-plane rotation, a true rotation of the membrane field) is the bending rotation of the
+// other. kReleased: every direction cluster at such a node gets a drilling DOF of its own (an
+// extra node appended after all others, DOF rz only, carrying the same rotary inertia); the
+// shared rotation vector then keeps only the in-plane components of each plate. This is how
+// solid-expanding shells (CalculiX's knots) join plates; it is for comparisons with such
+// solvers, not a better model (docs/validation.md, "Shell junctions").
+enum class ShellJunction { kShared, kReleased };
+
 struct ModelDescription {
   PartProperties parts;
   MembraneKind shell_membrane = MembraneKind::kOpt;  // see shell_triangle.h
+  BendingKind shell_bending = BendingKind::kDkt;     // see shell_triangle.h
+  ShellJunction shell_junction = ShellJunction::kShared;
   // kPenalty until nvh_solve applies StructuralSystem::constraints; then kConstraint.
   SpiderMethod spider_method = SpiderMethod::kPenalty;
   std::vector<PointSpec> points;
@@ -100,6 +113,7 @@ struct BuiltModel {
   std::map<std::string, double> point_snap_distance;  // m, 0 for new nodes
   std::vector<ModelComponent> components;  // ordered by smallest node index
   int mesh_node_count = 0;
+  int junction_drilling_nodes = 0;  // extra nodes of ShellJunction::kReleased (appended last)
 };
 
 // Throws InputError naming the part, point or element for bad input: a part without material or

@@ -209,6 +209,71 @@ Matrix9 OptMembraneStiffness(const LocalXY& xy, const ShellSection& section) {
   return k;
 }
 
+Matrix9 MindlinBendingStiffness(const LocalXY& xy, const ShellSection& section) {
+  const double two_area = SignedDoubleArea(xy);
+  NVH_CHECK(two_area > 0, "plate triangle must be counter-clockwise and non-degenerate");
+  const double area = two_area / 2, t = section.thickness, nu = section.poisson_ratio;
+  // Linear shape functions L_i = (a_i + b_i x + c_i y) / 2A; grad L_i = (b_i, c_i) / 2A.
+  Eigen::Matrix<double, 3, 2> grad;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    grad(i, 0) = (xy(j, 1) - xy(k, 1)) / two_area;
+    grad(i, 1) = (xy(k, 0) - xy(j, 0)) / two_area;
+  }
+  // Normal tilt beta = (beta_x, beta_y) = (ry, -rx) at each node; DOF order (w, rx, ry).
+  auto bx = [](int i) { return 3 * i + 2; };
+  auto by = [](int i) { return 3 * i + 1; };
+  const double sign_y[2] = {1.0, -1.0};  // beta_x = +ry, beta_y = -rx
+  // Bending: curvatures (beta_x,x, beta_y,y, beta_x,y + beta_y,x), constant in the element.
+  Matrix3x9 b = Matrix3x9::Zero();
+  for (int i = 0; i < 3; ++i) {
+    b(0, bx(i)) = sign_y[0] * grad(i, 0);
+    b(1, by(i)) = sign_y[1] * grad(i, 1);
+    b(2, bx(i)) = sign_y[0] * grad(i, 1);
+    b(2, by(i)) = sign_y[1] * grad(i, 0);
+  }
+  const Eigen::Matrix3d db = PlaneStressMatrix(section.youngs_modulus, nu) * (t * t * t / 12);
+  Matrix9 k = b.transpose() * db * b * area;
+  // Shear gamma = grad w + beta. Tangential shear on edge e (nodes i -> j, length l, tangent
+  // tau): (w_j - w_i) / l + tau . (beta_i + beta_j) / 2, exact for the element's linear fields.
+  Eigen::Matrix<double, 3, 9> edge = Eigen::Matrix<double, 3, 9>::Zero();
+  double longest = 0, length[3];
+  for (int e = 0; e < 3; ++e) {
+    const int i = e, j = (e + 1) % 3;
+    const double dx = xy(j, 0) - xy(i, 0), dy = xy(j, 1) - xy(i, 1);
+    const double l = std::hypot(dx, dy);
+    length[e] = l;
+    longest = std::max(longest, l);
+    const double tx = dx / l, ty = dy / l;
+    edge(e, 3 * i) -= 1 / l;
+    edge(e, 3 * j) += 1 / l;
+    for (int n : {i, j}) {
+      edge(e, bx(n)) += sign_y[0] * tx / 2;
+      edge(e, by(n)) += sign_y[1] * ty / 2;
+    }
+  }
+  // Assumed shear: the lowest-order edge (Nedelec) field with those tangential components,
+  // gamma(x) = sum_e l_e gamma_e (L_i grad L_j - L_j grad L_i); linear, so the three mid-edge
+  // points integrate its square exactly.
+  const double g = section.youngs_modulus / (2 * (1 + nu));
+  const double alpha = 0.1;  // stabilisation (Lyly, Stenberg, Vihinen 1993)
+  const double ds = 5.0 / 6.0 * g * t * t * t / (t * t + alpha * longest * longest);
+  for (int q = 0; q < 3; ++q) {
+    double l_at[3] = {0, 0, 0};
+    l_at[q] = 0.5;
+    l_at[(q + 1) % 3] = 0.5;
+    Eigen::Matrix<double, 2, 9> bs = Eigen::Matrix<double, 2, 9>::Zero();
+    for (int e = 0; e < 3; ++e) {
+      const int i = e, j = (e + 1) % 3;
+      const Eigen::Vector2d phi =
+          l_at[i] * grad.row(j).transpose() - l_at[j] * grad.row(i).transpose();
+      bs += length[e] * phi * edge.row(e);
+    }
+    k += bs.transpose() * bs * (ds * area / 3);
+  }
+  return k;
+}
+
 Matrix9 DktBendingStiffness(const LocalXY& xy, const ShellSection& section) {
   const double two_area = SignedDoubleArea(xy);
   NVH_CHECK(two_area > 0, "plate triangle must be counter-clockwise and non-degenerate");
@@ -246,7 +311,8 @@ ShellElementMatrices ShellTriangle(const std::array<Vec3, 3>& nodes, const Shell
   const Eigen::Matrix3d r = ShellLocalFrame(nodes, &xy);
   const Matrix9 km = section.membrane == MembraneKind::kOpt ? OptMembraneStiffness(xy, section)
                                                             : AllmanMembraneStiffness(xy, section);
-  const Matrix9 kb = DktBendingStiffness(xy, section);
+  const Matrix9 kb = section.bending == BendingKind::kMindlin ? MindlinBendingStiffness(xy, section)
+                                                              : DktBendingStiffness(xy, section);
   // Local 18x18 with node DOFs (u, v, w, rx, ry, rz).
   Matrix18 kl = Matrix18::Zero();
   const int mem[3] = {0, 1, 5}, ben[3] = {2, 3, 4};

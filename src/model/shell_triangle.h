@@ -10,7 +10,11 @@
 // drilling rotations (u_m = (u_i + u_j)/2 + (y_j - y_i)(r_j - r_i)/8, v_m = (v_i + v_j)/2 +
 // (x_i - x_j)(r_j - r_i)/8). Its one spurious mode (equal drilling rotations, no translation) is
 // removed by a small penalty on (mean drilling rotation - rotation of the linear field).
-// Bending: the discrete Kirchhoff triangle DKT (Batoz, Bathe, Ho 1980), exact 3-point rule.
+// Bending (default): the discrete Kirchhoff triangle DKT (Batoz, Bathe, Ho 1980), exact 3-point
+// rule. Alternative: a Reissner-Mindlin triangle with transverse shear (linear w and normal
+// rotations, constant curvature; assumed shear strain from the edges' tangential shear, the
+// lowest-order Nedelec field as in MITC3, Lee and Bathe 2004; shear modulus 5/6 G t scaled by
+// t^2 / (t^2 + 0.1 h^2), h the longest edge, against locking: Lyly, Stenberg and Vihinen 1993).
 // Mass: lumped, translational m/3 per node and isotropic rotary inertia rho t^3/12 A/3 for all
 // three rotations (frame-independent, keeps the mass matrix positive definite).
 #pragma once
@@ -28,6 +32,11 @@ enum class MembraneKind {
   kAllman,  // Allman 1984 with a drilling penalty: kept for comparison, stiffer in bending
 };
 
+enum class BendingKind {
+  kDkt,      // discrete Kirchhoff triangle (default): thin plates, no transverse shear
+  kMindlin,  // Reissner-Mindlin: shear-flexible, for plates thick against their wavelengths
+};
+
 struct ShellSection {
   double youngs_modulus = 0;  // Pa
   double poisson_ratio = 0;
@@ -36,6 +45,7 @@ struct ShellSection {
   // Drilling penalty as a fraction of G t A (only the spurious mode sees it).
   double drilling_penalty = 1e-2;  // Allman only
   MembraneKind membrane = MembraneKind::kOpt;
+  BendingKind bending = BendingKind::kDkt;
 };
 
 using Matrix9 = Eigen::Matrix<double, 9, 9>;
@@ -49,6 +59,7 @@ Matrix9 AllmanMembraneStiffness(const LocalXY& xy, const ShellSection& section);
 
 // Local bending stiffness, DOFs (w1, rx1, ry1, ...) with rx = dw/dy, ry = -dw/dx.
 Matrix9 DktBendingStiffness(const LocalXY& xy, const ShellSection& section);
+Matrix9 MindlinBendingStiffness(const LocalXY& xy, const ShellSection& section);
 
 // Rows are the element's local axes in global coordinates: e1 along node 1 -> 2, e3 normal
 // (right hand with the node order), e2 = e3 x e1. Also returns the local node coordinates.

@@ -97,6 +97,43 @@ TEST(ModelBuilder, FreePlateHasExactlySixRigidModes) {
   EXPECT_EQ(ZeroModes(s, 8), 6);
 }
 
+// ShellJunction::kReleased on a closed box (4 x 4 cells a face): every node on the box's 12
+// edges gets a drilling node per face direction (2 on an edge, 3 at a corner), the body keeps
+// exactly six rigid modes, and since the shared model is the released one with the extra
+// constraints rho = n . r, its eigenvalues can only be higher (Rayleigh; the released model's
+// extra rotary inertia on rho lowers them further).
+TEST(ModelBuilder, ReleasedJunctionsOnABox) {
+  ModelDescription d;
+  d.parts["box"] = {kSteel, 0.005};
+  const Mesh box = test::BoxMesh(0.5, 0.4, 0.3, 4);
+  const BuiltModel shared = BuildModel(box, d);
+  d.shell_junction = ShellJunction::kReleased;
+  const BuiltModel released = BuildModel(box, d);
+  // 12 edges with 3 inner nodes each (2 clusters) plus 8 corners (3 clusters).
+  EXPECT_EQ(released.junction_drilling_nodes, 12 * 3 * 2 + 8 * 3);
+  EXPECT_EQ(released.system.dof_count, shared.system.dof_count + 6 * released.junction_drilling_nodes);
+  const std::vector<double> es = test::LowestEigenvalues(shared.system, 10);
+  const std::vector<double> er = test::LowestEigenvalues(released.system, 10);
+  for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(er[i]), 1e-6 * er[6]) << i;
+  EXPECT_GT(er[6], 1e-3 * er[7]);
+  for (int i = 6; i < 10; ++i) {
+    EXPECT_LT(er[i], es[i]) << "mode " << i;
+    EXPECT_GT(er[i], 0.8 * es[i]) << "mode " << i;  // a release of the joints, not a mechanism
+  }
+}
+
+// A flat plate has no junctions: kReleased changes nothing, bit for bit.
+TEST(ModelBuilder, ReleasedJunctionsLeaveAFlatPlateAlone) {
+  ModelDescription d = PlateDescription();
+  const Mesh plate = test::RectangleMesh(0.6, 0.4, 6, 4);
+  const BuiltModel shared = BuildModel(plate, d);
+  d.shell_junction = ShellJunction::kReleased;
+  const BuiltModel released = BuildModel(plate, d);
+  EXPECT_EQ(released.junction_drilling_nodes, 0);
+  EXPECT_EQ((released.system.stiffness - shared.system.stiffness).norm(), 0.0);
+  EXPECT_EQ((released.system.mass - shared.system.mass).norm(), 0.0);
+}
+
 TEST(ModelBuilder, SpiderTiesPlateRigidlyToItsPoint) {
   ModelDescription d = PlateDescription();
   d.points = {{"hub", {0.3, 0.2, 0.05}, true, 0}};

@@ -23,9 +23,11 @@ double PlateRigidity() {
 }
 
 // Builds the plate and keeps only its bending DOFs (in-plane ones decouple in a flat plate).
-StructuralSystem BendingPlate(double a, double b, int nx, int ny) {
+StructuralSystem BendingPlate(double a, double b, int nx, int ny, BendingKind bending = BendingKind::kDkt,
+                              double thickness = kThickness) {
   ModelDescription d;
-  d.parts["plate"] = {kSteel, kThickness};
+  d.parts["plate"] = {kSteel, thickness};
+  d.shell_bending = bending;
   StructuralSystem s = BuildModel(test::RectangleMesh(a, b, nx, ny), d).system;
   auto all = [](const Vec3&) { return true; };
   for (int dof : {0, 1, 5}) test::AddFixed(s, test::DofsWhere(s, dof, all));
@@ -89,6 +91,82 @@ TEST(PlateModes, CantileverSquareMatchesLeissa) {
   // Leissa's values are Ritz upper bounds (about 0.6% high for mode 1; Richardson extrapolation
   // of the 16 and 32 meshes gives lambda_1 = 3.471), so the mesh converges to just below them;
   // 1% is the issue's requirement.
+  EXPECT_LT(errors[2], 0.01);
+}
+
+// Simply supported ("hard": w and the tangential rotation held) Mindlin plate, exact for mode
+// (m, n) with wavenumber k: det [A k^2 - P w^2, A k; A k, D k^2 + A - I w^2] = 0, A = 5/6 G t,
+// P = rho t, I = rho t^3 / 12; the lower root is the flexural mode.
+double MindlinSimplySupportedHz(double k, double t) {
+  const double nu = kSteel.poisson_ratio, rho = kSteel.density;
+  const double a = 5.0 / 6.0 * kSteel.youngs_modulus / (2 * (1 + nu)) * t;
+  const double d = kSteel.youngs_modulus * t * t * t / (12 * (1 - nu * nu));
+  const double p = rho * t, inertia = rho * t * t * t / 12;
+  const double b = p * (d * k * k + a) + inertia * a * k * k;
+  const double w2 = (b - std::sqrt(b * b - 4 * p * inertia * a * d * std::pow(k, 4))) / (2 * p * inertia);
+  return std::sqrt(w2) / (2 * M_PI);
+}
+
+std::vector<double> MindlinSimplySupportedModes(double a, double b, double t, bool kirchhoff) {
+  std::vector<double> want;
+  const double c = std::sqrt(kSteel.youngs_modulus * t * t / (12 * (1 - 0.09)) / kSteel.density);
+  for (int m = 1; m <= 6; ++m) {
+    for (int n = 1; n <= 6; ++n) {
+      const double k2 = M_PI * M_PI * (m * m / (a * a) + n * n / (b * b));
+      want.push_back(kirchhoff ? k2 * c / (2 * M_PI) : MindlinSimplySupportedHz(std::sqrt(k2), t));
+    }
+  }
+  std::sort(want.begin(), want.end());
+  want.resize(6);
+  return want;
+}
+
+std::vector<double> SimplySupportedMindlinFe(double a, double b, int nx, double t) {
+  StructuralSystem s = BendingPlate(a, b, nx, nx * 3 / 4, BendingKind::kMindlin, t);
+  auto across_x = [&](const Vec3& p) { return p.x < 1e-9 || p.x > a - 1e-9; };
+  auto across_y = [&](const Vec3& p) { return p.y < 1e-9 || p.y > b - 1e-9; };
+  auto edge = [&](const Vec3& p) { return across_x(p) || across_y(p); };
+  test::AddFixed(s, test::DofsWhere(s, 2, edge));
+  test::AddFixed(s, test::DofsWhere(s, 3, across_x));  // rx: tilt along an edge x = const
+  test::AddFixed(s, test::DofsWhere(s, 4, across_y));  // ry: tilt along an edge y = const
+  return test::LowestFrequenciesHz(s, 6);
+}
+
+// Thick plate (t / a = 0.1): the Mindlin triangle converges to the exact Mindlin frequencies,
+// which lie 2-7 % below Kirchhoff's for these six modes; the DKT stays on Kirchhoff's side.
+TEST(PlateModes, MindlinThickSimplySupportedConverges) {
+  const double a = 1.0, b = 0.75, t = 0.1;
+  const std::vector<double> want = MindlinSimplySupportedModes(a, b, t, false);
+  const std::vector<double> thin = MindlinSimplySupportedModes(a, b, t, true);
+  std::vector<double> errors;
+  for (int nx : {8, 16, 32}) {
+    const std::vector<double> got = SimplySupportedMindlinFe(a, b, nx, t);
+    for (int i = 0; i < 6; ++i)
+      std::printf("Mindlin SS plate t=%.3f %2dx%2d mode %d: %9.3f Hz, exact %9.3f Hz (%+.3f%%), Kirchhoff %9.3f\n",
+                  t, nx, nx * 3 / 4, i + 1, got[i], want[i], 100 * (got[i] / want[i] - 1), thin[i]);
+    errors.push_back(MaxRelativeError(got, want));
+  }
+  EXPECT_LT(errors[1], errors[0]);
+  EXPECT_LT(errors[2], errors[1]);
+  EXPECT_LT(errors[2], 0.01);  // issue 3: 1 % for the first six modes on the fine mesh
+  // The shear effect is real here: at least 2 % on every mode, so a Kirchhoff answer would fail.
+  for (int i = 0; i < 6; ++i) EXPECT_LT(want[i], 0.98 * thin[i]) << "mode " << i + 1;
+}
+
+// Thin plate (t / a = 0.002): no shear locking; the Mindlin triangle meets Kirchhoff's closed
+// form within 1 % on the fine mesh (the exact Mindlin values differ from it by < 0.01 %).
+TEST(PlateModes, MindlinThinPlateDoesNotLock) {
+  const double a = 1.0, b = 0.75, t = 0.002;
+  const std::vector<double> want = MindlinSimplySupportedModes(a, b, t, true);
+  std::vector<double> errors;
+  for (int nx : {8, 16, 32}) {
+    const std::vector<double> got = SimplySupportedMindlinFe(a, b, nx, t);
+    for (int i = 0; i < 6; ++i)
+      std::printf("Mindlin SS plate t=%.3f %2dx%2d mode %d: %9.3f Hz, Kirchhoff %9.3f Hz (%+.3f%%)\n", t, nx,
+                  nx * 3 / 4, i + 1, got[i], want[i], 100 * (got[i] / want[i] - 1));
+    errors.push_back(MaxRelativeError(got, want));
+  }
+  EXPECT_LT(errors[2], errors[1]);
   EXPECT_LT(errors[2], 0.01);
 }
 

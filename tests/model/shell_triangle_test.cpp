@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
@@ -55,6 +57,55 @@ TEST(ShellTriangle, InvariantUnderRotation) {
   Matrix18 t = Matrix18::Zero();
   for (int b = 0; b < 6; ++b) t.block<3, 3>(3 * b, 3 * b) = q;
   EXPECT_LT((kr - t * k * t.transpose()).norm(), 1e-10 * k.norm());
+}
+
+// The Mindlin bending variant: symmetric, exactly six zero modes, rigid motions force-free (the
+// tied edge shear of a rigid rotation vanishes), frame-invariant.
+TEST(ShellTriangle, MindlinBendingRigidModesAndInvariance) {
+  ShellSection section = kSection;
+  section.bending = BendingKind::kMindlin;
+  const auto nodes = SkewTriangle();
+  const ShellElementMatrices e = ShellTriangle(nodes, section);
+  EXPECT_LT((e.stiffness - e.stiffness.transpose()).norm(), 1e-9 * e.stiffness.norm());
+  Eigen::SelfAdjointEigenSolver<Matrix18> es(e.stiffness);
+  const auto& ev = es.eigenvalues();
+  for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(ev(i)), 1e-11 * ev(17)) << i;
+  EXPECT_GT(ev(6), 1e-9 * ev(17));
+  const Vec3 omega{0.3, -0.7, 0.5}, trans{1.0, 2.0, -0.5};
+  Vector18 u;
+  for (int n = 0; n < 3; ++n) {
+    const Vec3 d = trans + Cross(omega, nodes[n]);
+    u.segment<3>(6 * n) << d.x, d.y, d.z;
+    u.segment<3>(6 * n + 3) << omega.x, omega.y, omega.z;
+  }
+  EXPECT_LT((e.stiffness * u).norm(), 1e-12 * e.stiffness.norm() * u.norm());
+  const Eigen::Matrix3d q = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  std::array<Vec3, 3> rotated;
+  for (int n = 0; n < 3; ++n) {
+    const Eigen::Vector3d p = q * Eigen::Vector3d(nodes[n].x, nodes[n].y, nodes[n].z);
+    rotated[n] = {p.x(), p.y(), p.z()};
+  }
+  const Matrix18 kr = ShellTriangle(rotated, section).stiffness;
+  Matrix18 t = Matrix18::Zero();
+  for (int b = 0; b < 6; ++b) t.block<3, 3>(3 * b, 3 * b) = q;
+  EXPECT_LT((kr - t * e.stiffness * t.transpose()).norm(), 1e-10 * e.stiffness.norm());
+}
+
+// Pure transverse shear: w = x with zero rotations is a constant shear gamma_x = 1, for which
+// the tied edge field is exact, so the energy is 5/6 G t' A (t' the stabilised thickness).
+TEST(ShellTriangle, MindlinConstantShearEnergy) {
+  ShellSection section = kSection;
+  section.bending = BendingKind::kMindlin;
+  LocalXY xy;
+  xy << 0, 0, 0.4, 0.05, 0.1, 0.3;
+  const Matrix9 k = MindlinBendingStiffness(xy, section);
+  Eigen::Matrix<double, 9, 1> u = Eigen::Matrix<double, 9, 1>::Zero();
+  for (int i = 0; i < 3; ++i) u(3 * i) = xy(i, 0);
+  const double area = 0.5 * (0.4 * 0.3 - 0.1 * 0.05);
+  const double longest = std::hypot(0.4, 0.05);  // edge 1-2
+  const double t = section.thickness, g = 210e9 / 2.6;
+  const double want = 5.0 / 6.0 * g * t * t * t / (t * t + 0.1 * longest * longest) * area;
+  EXPECT_NEAR(u.dot(k * u), want, 1e-10 * want);
 }
 
 // Five-node patch: distorted square with an interior node, four triangles (local 2-D).

@@ -57,9 +57,12 @@ struct OurModes {
 };
 
 // The free-free shell model of a mesh, all modes up to max_frequency_hz.
-OurModes OurElasticModes(const std::string& obj, const std::vector<PartThickness>& parts, double max_frequency_hz) {
+OurModes OurElasticModes(const std::string& obj, const std::vector<PartThickness>& parts, double max_frequency_hz,
+                         ShellJunction junction = ShellJunction::kShared, BendingKind bending = BendingKind::kDkt) {
   const LoadedMesh mesh = LoadMesh(obj, {});
   ModelDescription d;
+  d.shell_junction = junction;
+  d.shell_bending = bending;
   const Material steel{2.1e11, 0.3, 7850, 0.0};
   for (const PartThickness& p : parts) d.parts[p.part] = ShellProperty{steel, p.thickness};
   const BuiltModel model = BuildModel(mesh.mesh, d);
@@ -130,13 +133,20 @@ TEST(CcxReference, StudyMeshFromEnvironment) {
   const std::string name = obj;
   const bool bogie = name.find("bogie") != std::string::npos;
   const char* top = std::getenv("NVH_CCX_STUDY_MAX_HZ");
-  const OurModes m =
-      OurElasticModes(obj, bogie ? kBogieParts : kSubframeParts, top ? std::atof(top) : (bogie ? 650 : 1100));
+  const char* junction = std::getenv("NVH_CCX_STUDY_JUNCTION");  // "released": see model_builder.h
+  const bool released = junction != nullptr && std::string(junction) == "released";
+  const char* bending = std::getenv("NVH_CCX_STUDY_BENDING");  // "mindlin" or the default DKT
+  const bool mindlin = bending != nullptr && std::string(bending) == "mindlin";
+  const OurModes m = OurElasticModes(obj, bogie ? kBogieParts : kSubframeParts, top ? std::atof(top) : (bogie ? 650 : 1100),
+                                     released ? ShellJunction::kReleased : ShellJunction::kShared,
+                                     mindlin ? BendingKind::kMindlin : BendingKind::kDkt);
   const std::vector<double>& f = m.elastic_hz;
   const char* csv = std::getenv("NVH_CCX_STUDY_CSV");
   ASSERT_NE(csv, nullptr);
   std::ofstream out(csv);
-  out << "# ours (OPT membrane + DKT shell triangles), elastic modes only, " << obj << ": " << m.nodes
+  out << "# ours (OPT membrane + " << (mindlin ? "Mindlin" : "DKT") << " shell triangles"
+      << (released ? ", drilling released at junctions" : "")
+      << "), elastic modes only, " << obj << ": " << m.nodes
       << " corner nodes\nmode,frequency_hz\n";
   char buf[64];
   for (size_t i = 0; i < f.size(); ++i) {
