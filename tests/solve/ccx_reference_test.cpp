@@ -1,22 +1,24 @@
-// Issue 3: free-free eigenfrequencies of the shipped bogie frame and rear subframe (shell model
-// only, the scenarios' part thicknesses, steel) against CalculiX 2.20 S6 quadratic shells on
-// second-order meshes of the same geometry. The reference values are committed CSV files made
-// by tools/ccx/run_reference.sh (tests/data/solve/ccx/README.md); ccx is not needed here.
+// Issue 3: free-free eigenfrequencies of the bogie frame and rear subframe (shell model only,
+// the scenarios' part thicknesses, steel) against CalculiX 2.20 on second-order meshes of the
+// same geometry. The reference values are committed CSV files made by
+// tools/ccx/run_reference.sh (S6) and run_reference_s8r.sh (S8R), tests/data/solve/ccx/README.md;
+// ccx is not needed here.
 //
-// What is checked, and why not the issue's 1 %: CalculiX S6 (expanded into 15-node wedges) is
-// not converged at 377k equations: it still falls 0.2-1.4 % per refinement, at observed orders
-// of 0.8-4 (docs/validation.md). Where it converges from above, its converged value lies
-// between its finest level and its Richardson value, so each of our shipped-mesh frequencies
-// must lie within kMargin of that interval. kMargin = 2 %: our own shipped-mesh discretisation
-// error (shipped vs 4x the elements: at most 0.42 % bogie, 1.50 % subframe mode 2) plus a
-// systematic offset on the bogie, whose 10-25 mm plates are thick for Kirchhoff plates (ours,
-// DKT) against ccx's wedges with shear flexibility: ours sits 0.5-1.6 % above the interval on
-// most bogie modes. Measured: bogie 1.57 % (mode 11), subframe 1.00 % (mode 10). It guards
-// against regressions; it is not the issue's 1 %. One known exception is listed with its
-// measured size: it is issue 3's open point, not noise.
+// Two kinds of check. (1) The issue's 1 %: the bogie with the shear-flexible Mindlin triangle
+// on a mesh fine enough that our own discretisation error is well inside 1 % (size factor 0.7:
+// at most 0.67 % from there to 0.5), against the interval between ccx S8R's finest level and its
+// Richardson value (ccx converges from above; where its changes do not shrink, its finest level
+// alone). (2) Regression guards on the shipped meshes with the default DKT (Kirchhoff) plates,
+// against the S6 interval widened by kMargin = 2 %: the shipped-mesh discretisation error
+// (shipped vs 4x the elements: at most 0.42 % bogie, 1.50 % subframe mode 2) plus the
+// Kirchhoff plates' missing transverse shear, which puts the DKT 0.5-1.6 % above ccx on most of
+// the bogie's thick-plate modes and 4 % on its mode 2 (docs/validation.md, "Shell junctions and
+// transverse shear"). Measured: bogie 1.57 % (mode 11), subframe 1.00 % (mode 10).
 //
 // A study hook, skipped unless NVH_CCX_STUDY_OBJ is set, writes our frequencies for any mesh
-// of the two generators (tools/ccx/run_ours.sh uses it for the convergence table).
+// of the two generators (tools/ccx/run_ours.sh uses it for the convergence tables), with the
+// shell variant from NVH_CCX_STUDY_BENDING (dkt, mindlin) and NVH_CCX_STUDY_JUNCTION (shared,
+// released).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -108,20 +110,21 @@ struct KnownOutlier {
 // widened by kMargin (or an outlier's own margin), paired by order: both lists are sorted, so a
 // near-degenerate pair that swaps order compares each with the nearer value.
 void ExpectWithinReference(const std::string& obj, const std::vector<PartThickness>& parts,
-                           const std::string& reference_csv, const std::vector<KnownOutlier>& outliers) {
+                           const std::string& reference_csv, const std::vector<KnownOutlier>& outliers,
+                           BendingKind bending = BendingKind::kDkt, double default_margin = kMargin) {
   const Reference ref = ReadReference(reference_csv);
   ASSERT_GE(ref.finest_hz.size(), static_cast<size_t>(kElastic)) << reference_csv;
-  const OurModes ours = OurElasticModes(obj, parts, 1.1 * ref.finest_hz[kElastic - 1]);
+  const OurModes ours = OurElasticModes(obj, parts, 1.1 * ref.finest_hz[kElastic - 1], ShellJunction::kShared, bending);
   ASSERT_GE(ours.elastic_hz.size(), static_cast<size_t>(kElastic)) << obj;
   for (int k = 0; k < kElastic; ++k) {
     const double lo = std::min(ref.extrapolated_hz[k], ref.finest_hz[k]);
     const double hi = std::max(ref.extrapolated_hz[k], ref.finest_hz[k]);
     const double f = ours.elastic_hz[k];
     const double outside = f > hi ? (f - hi) / hi : (f < lo ? (f - lo) / lo : 0.0);
-    double margin = kMargin;
+    double margin = default_margin;
     for (const KnownOutlier& o : outliers)
       if (o.elastic_mode == k + 1) margin = o.margin;
-    std::printf("  elastic mode %2d: ours %8.2f Hz, ccx S6 %8.2f (finest) .. %8.2f (extrapolated), outside %+6.2f %%\n",
+    std::printf("  elastic mode %2d: ours %8.2f Hz, ccx %8.2f (finest) .. %8.2f (extrapolated), outside %+6.2f %%\n",
                 k + 1, f, ref.finest_hz[k], ref.extrapolated_hz[k], 100 * outside);
     EXPECT_LE(std::abs(outside), margin) << "elastic mode " << k + 1 << " of " << obj;
   }
@@ -156,13 +159,27 @@ TEST(CcxReference, StudyMeshFromEnvironment) {
 }
 
 TEST(CcxReference, BogieFrameShippedMesh) {
-  // Elastic mode 2: ours 59.70 Hz (59.50 at 4x the elements), ccx 57.48 Hz at its finest level,
-  // still falling 0.85 % per refinement (order 1.4, extrapolated 56.55): ours is 3.9 % above the
-  // interval. Unresolved (finer S6 or S8R needed to tell a ccx convergence problem from a
-  // model difference at the transom joints); the margin is the measured gap plus 0.6 %.
+  // Elastic mode 2: ours 59.70 Hz (59.50 at 4x the elements), ccx S6 57.48 Hz at its finest
+  // level. Explained (docs/validation.md, "Shell junctions and transverse shear"): mode 2 bends
+  // the plates near the transom joints at wavelengths short enough for transverse shear to
+  // matter, which the DKT (Kirchhoff) leaves out; the Mindlin test below meets ccx within 1 %.
+  // The margin is the measured gap plus 0.6 %.
   ExpectWithinReference(std::string(NVH_SOURCE_DIR) + "/meshes/bogie_frame.obj", kBogieParts,
                         std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_s6_reference.csv",
-                        {{2, 0.045, "H-frame mode 2: ccx not converged, see above"}});
+                        {{2, 0.045, "H-frame mode 2: Kirchhoff plates, no transverse shear"}});
+}
+
+// Issue 3's 1 %: the bogie's first 30 elastic modes with the shear-flexible Mindlin triangle on
+// the size-factor-0.7 mesh (2x the shipped elements; committed, made by tools/ccx/run_ours.sh)
+// against CalculiX S8R, within 1 % of the interval between ccx's finest level (0.7) and its
+// Richardson value. Both sides converged to well inside 1 %: ours changes by at most 0.67 %
+// (mode 2, 0.21 % on the others) from this mesh to size factor 0.5, ccx by at most 0.75 % per
+// refinement at its finest (docs/validation.md, tables there). Measured: worst 0.71 % (mode 26,
+// below ccx's finest level, where ccx's changes do not shrink and there is no extrapolation).
+TEST(CcxReference, BogieFrameMindlinWithinOnePercent) {
+  ExpectWithinReference(std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_sf0.7.obj", kBogieParts,
+                        std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_s8r_reference.csv", {},
+                        BendingKind::kMindlin, 0.01);
 }
 
 TEST(CcxReference, RearSubframeShippedMesh) {

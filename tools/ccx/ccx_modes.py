@@ -308,7 +308,7 @@ def richardson(f1, f2, f3, r12, r23):
     return f3 + d2 / (r23 ** p - 1), p
 
 
-def summary(csvs, rigid, elastic, reference=None):
+def summary(csvs, rigid, elastic, reference=None, element="S6"):
     data = [read_csv(c) for c in csvs]
     ref_rows = []
     head = ["elastic_mode"] + [f"level{i}" for i in range(len(csvs))] + ["last_change_pct"]
@@ -334,28 +334,31 @@ def summary(csvs, rigid, elastic, reference=None):
         print(",".join(row))
     if reference:
         with open(reference, "w", encoding="ascii", newline="\n") as f:
-            f.write(f"# CalculiX S6 reference, elastic modes (the {rigid} rigid ones dropped): finest level "
+            script = "run_reference.sh" if element == "S6" else f"run_reference_{element.lower()}.sh"
+            f.write(f"# CalculiX {element} reference, elastic modes (the {rigid} rigid ones dropped): finest level "
                     f"{csvs[-1]} and the Richardson value of the last three levels (the finest where the "
-                    "changes do not shrink monotonically); tools/ccx/run_reference.sh\n"
+                    f"changes do not shrink monotonically); tools/ccx/{script}\n"
                     "mode,finest_hz,extrapolated_hz\n")
             for k, v, e in ref_rows:
                 f.write(f"{k},{v:.3f},{e:.3f}\n")
 
 
-def compare(ours, ccx, rigid, elastic):
+def compare(ours, ccx, rigid, elastic, element="S6"):
     """Markdown table: elastic mode, ours per level (label=csv), ccx per level, ccx Richardson
-    value, and the finest of ours against the ccx extrapolation (or the finest ccx level when
-    the extrapolation is not defined) in %. Modes are paired by order: both lists are sorted,
+    value, the finest of ours against the ccx extrapolation (or the finest ccx level when
+    the extrapolation is not defined) in %, and how far the finest of ours lies outside the
+    interval between ccx's finest level and its extrapolation, in % (0 inside). Modes are paired by order: both lists are sorted,
     so a near-degenerate pair whose order swaps between solvers compares each with the nearest
     of the two."""
     o = [(lab, read_csv(path)) for lab, path in (x.split("=", 1) for x in ours)]
     c = [read_csv(path) for path in ccx]
     clab = [re.sub(r".*_(sf[0-9.]+)\.csv$", r"\1", path) for path in ccx]
     head = (["mode"] + [f"ours {lab} ({d[1]} n)" for lab, d in o]
-            + [f"ccx S6 {lab} ({d[1]} n)" for lab, d in zip(clab, c)] + ["ccx extrap.", "ours - ccx (%)"])
+            + [f"ccx {element} {lab} ({d[1]} n)" for lab, d in zip(clab, c)]
+            + ["ccx extrap.", "ours - ccx (%)", "outside interval (%)"])
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))
-    worst = 0.0
+    worst = worst_out = 0.0
     for k in range(elastic):
         of = [d[0][k] for _, d in o]  # ours: elastic modes only
         cf = [d[0][rigid + k] for d in c]
@@ -368,9 +371,13 @@ def compare(ours, ccx, rigid, elastic):
             ref = ext
         diff = 100 * (of[-1] - ref) / ref
         worst = max(worst, abs(diff))
+        lo, hi = min(ref, cf[-1]), max(ref, cf[-1])
+        out = 100 * ((of[-1] - hi) / hi if of[-1] > hi else (of[-1] - lo) / lo if of[-1] < lo else 0.0)
+        worst_out = max(worst_out, abs(out))
         print("| " + " | ".join([str(k + 1)] + [f"{v:.2f}" for v in of] + [f"{v:.2f}" for v in cf]
-                                + [f"{ext:.2f}" if ext is not None else "-", f"{diff:+.2f}"]) + " |")
-    print(f"\nworst |ours - ccx| over elastic modes 1-{elastic}: {worst:.2f} %")
+                                + [f"{ext:.2f}" if ext is not None else "-", f"{diff:+.2f}", f"{out:+.2f}"]) + " |")
+    print(f"\nworst |ours - ccx| over elastic modes 1-{elastic}: {worst:.2f} %; "
+          f"worst outside ccx's interval: {worst_out:.2f} %")
 
 
 def main():
@@ -398,11 +405,13 @@ def main():
     c.add_argument("--rigid", type=int, default=6)
     c.add_argument("--elastic", type=int, default=30)
     c.add_argument("--reference", help="also write mode,frequency_hz,extrapolated here")
+    c.add_argument("--element", default="S6", help="element named in the reference file's header")
     d = sub.add_parser("compare")
     d.add_argument("--ours", nargs="+", required=True, help="LABEL=CSV, coarse to fine")
     d.add_argument("--ccx", nargs="+", required=True, help="ccx CSVs, coarse to fine")
     d.add_argument("--rigid", type=int, default=6)
     d.add_argument("--elastic", type=int, default=30)
+    d.add_argument("--element", default="S6", help="ccx element named in the table head")
     args = ap.parse_args()
     if args.cmd == "inp":
         write_inp(args.scenario, args.mesh_name, args.obj, args.out, args.modes)
@@ -411,9 +420,9 @@ def main():
     elif args.cmd == "dat":
         write_csv(args.csv, read_dat(args.dat), args.comment or f"ccx {args.dat}")
     elif args.cmd == "summary":
-        summary(args.csv, args.rigid, args.elastic, args.reference)
+        summary(args.csv, args.rigid, args.elastic, args.reference, args.element)
     else:
-        compare(args.ours, args.ccx, args.rigid, args.elastic)
+        compare(args.ours, args.ccx, args.rigid, args.elastic, args.element)
     return 0
 
 

@@ -5,7 +5,10 @@
 #
 #   tools/ccx/run_ours.sh --build build                     # levels 2.0 1.0 0.7 0.5
 #   tools/ccx/run_ours.sh --build build --levels "1.0 0.5" --meshes rear_subframe --keep /tmp/ours
+#   tools/ccx/run_ours.sh --build build --levels "1.0 0.7 0.5" --bending mindlin --element s8r
 #
+# --bending dkt|mindlin and --junctions shared|released select our shell variant (the scenario
+# keys shell_bending and shell_junctions); --element s6|s8r the CalculiX reference files.
 # Meshes: as run_reference.sh (gmsh at size factor F, F = 1 the shipped mesh). Our solve runs in
 # the test binary's study hook (CcxReference.StudyMeshFromEnvironment, model = shells only, the
 # scenarios' thicknesses). Prints, per mesh, a markdown table: elastic mode, ours per level,
@@ -18,6 +21,9 @@ levels="2.0 1.0 0.7 0.5"
 meshes="bogie_frame rear_subframe"
 build="$repo/build"
 keep=""
+bending="dkt"
+junctions="shared"
+element="s6"
 
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -25,7 +31,10 @@ while [[ $# -gt 0 ]]; do
     --meshes) meshes="$2"; shift 2 ;;
     --build) build="$2"; shift 2 ;;
     --keep) keep="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    --bending) bending="$2"; shift 2 ;;
+    --junctions) junctions="$2"; shift 2 ;;
+    --element) element="$2"; shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "run_ours.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -53,11 +62,13 @@ for f in $levels; do
       fi
       python3 "$repo/tools/mesh/msh_to_obj.py" "$lvl/$name.msh" "$lvl/$name.obj" --mirror-y >/dev/null
     fi
-    if [[ ! -s "$lvl/${name}_ours.csv" ]]; then
+    variant="${name}_ours_${bending}_${junctions}"
+    if [[ ! -s "$lvl/$variant.csv" ]]; then
       t0=$(date +%s)
-      NVH_CCX_STUDY_OBJ="$lvl/$name.obj" NVH_CCX_STUDY_CSV="$lvl/${name}_ours.csv" \
-        "$tests" --gtest_filter=CcxReference.StudyMeshFromEnvironment >"$lvl/${name}_ours.log" 2>&1 || {
-          cat "$lvl/${name}_ours.log" >&2; exit 1; }
+      NVH_CCX_STUDY_BENDING="$bending" NVH_CCX_STUDY_JUNCTION="$junctions" \
+      NVH_CCX_STUDY_OBJ="$lvl/$name.obj" NVH_CCX_STUDY_CSV="$lvl/$variant.csv" \
+        "$tests" --gtest_filter=CcxReference.StudyMeshFromEnvironment >"$lvl/$variant.log" 2>&1 || {
+          cat "$lvl/$variant.log" >&2; exit 1; }
       echo "ours $name size factor $f: $(grep -c '^v ' "$lvl/$name.obj") nodes, $(( $(date +%s) - t0 )) s" >&2
     fi
   done
@@ -65,8 +76,8 @@ done
 
 for name in $meshes; do
   ours=()
-  for f in $levels; do ours+=("sf$f=$work/sf$f/${name}_ours.csv"); done
-  mapfile -t ccx < <(ls "$repo/tests/data/solve/ccx/${name}"_s6_sf*.csv | sed 's/.*_sf\(.*\)\.csv$/\1 &/' | sort -rn | cut -d' ' -f2)
-  echo "## $name"
-  python3 "$here/ccx_modes.py" compare --ours "${ours[@]}" --ccx "${ccx[@]}"
+  for f in $levels; do ours+=("sf$f=$work/sf$f/${name}_ours_${bending}_${junctions}.csv"); done
+  mapfile -t ccx < <(ls "$repo/tests/data/solve/ccx/${name}_${element}"_sf*.csv | sed 's/.*_sf\(.*\)\.csv$/\1 &/' | sort -rn | cut -d' ' -f2)
+  echo "## $name (ours: $bending, $junctions junctions; ccx ${element^^})"
+  python3 "$here/ccx_modes.py" compare --ours "${ours[@]}" --ccx "${ccx[@]}" --element "${element^^}"
 done

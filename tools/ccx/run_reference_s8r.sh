@@ -56,4 +56,4 @@ for f in $levels; do
   done
 done
 
-ccx_summaries s8r
+ccx_summaries s8r --element S8R --reference "$out/{name}_s8r_reference.csv"
