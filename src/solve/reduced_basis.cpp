@@ -95,6 +95,19 @@ Eigen::MatrixXd ResidualVectors(const StructuralSystem& system, const DofPartiti
     psi -= phi * (inv.asDiagonal() * (phi.transpose() * e));
   }
   OrthogonaliseAgainst(phi, mf, psi);
+  if (options.residual_order >= 2 && psi.cols() > 0) {
+    // Second order from the deflated first-order vectors: (K - sigma M)^-1 M maps the
+    // M-orthogonal complement of the modes into itself, so no large modal part cancels here.
+    Eigen::MatrixXd psi2 = chol.Solve(mf * psi);
+    OrthogonaliseAgainst(phi, mf, psi2);
+    // Same M-norm as the first-order vectors, so both orders weigh alike in the drop test.
+    const double s1 = (psi.transpose() * (mf * psi)).diagonal().maxCoeff();
+    const double s2 = (psi2.transpose() * (mf * psi2)).diagonal().maxCoeff();
+    if (s2 > 0) psi2 *= std::sqrt(s1 / s2);
+    Eigen::MatrixXd both(nf, 2 * psi.cols());
+    both << psi, psi2;
+    psi.swap(both);
+  }
   psi = Orthonormalise(psi, mf, scale);
   OrthogonaliseAgainst(phi, mf, psi);
   return psi;

@@ -24,6 +24,11 @@ namespace nvh {
 struct ReductionOptions {
   std::vector<int> load_dofs;   // DOFs that will carry loads (residual vectors added)
   bool residual_vectors = true;
+  // 1: static residual vectors psi_1 = K^-1 e (minus their modal part), exact in the static
+  // limit; 2 (default): also psi_2 = K^-1 M psi_1, the next term of the truncated modes' series
+  // sum phi phi^T / (w_k^2 - w^2) = sum phi phi^T (1/w_k^2 + w^2/w_k^4 + ...), which keeps the
+  // top of the band accurate when the modes stop at 1.5 x its top frequency.
+  int residual_order = 2;
 };
 
 class ReducedModel final : public FrequencyResponseSolver {

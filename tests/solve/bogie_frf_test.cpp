@@ -1,9 +1,10 @@
 // Issue 3 validation on the shipped bogie geometry: the reduced (modal + residual) model against
 // the direct UMFPACK solve, reciprocity, and equilibrium of the blocked forces in the static
-// limit. The model is the committed coarse bogie frame (tests/data/solve/README.md) on four
-// primary springs with frequency-dependent two-port laws, the axleboxes fixed.
+// limit. The model is the bogie frame on four primary springs with frequency-dependent two-port
+// laws, the axleboxes fixed: once on the committed coarse mesh (tests/data/solve/README.md, 60
+// lines) and once on the shipped mesh (25 lines, about 3 min).
 //
-// Band: 30-1000 Hz analysis, modes to 1.5 x 1000 Hz (the issue's default limit), 60 lines.
+// Band: 30-1000 Hz analysis, modes to 1.5 x 1000 Hz (the issue's default limit).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -109,63 +110,79 @@ struct BogieCase {
   FrfRequest request;
   std::vector<double> freqs;
   std::vector<FrfResult> rd, rr, rr_min;
+  int skip_half_width = 1;  // lines skipped either side of a sampled local minimum of |H|
 
   int Dof(const std::string& point, int direction) const { return 6 * model.point_node.at(point) + direction; }
 };
 
+std::unique_ptr<BogieCase> BuildCase(const std::string& obj, int lines, int skip_half_width) {
+  auto c = std::make_unique<BogieCase>();
+  c->skip_half_width = skip_half_width;
+  const LoadedMesh mesh = LoadMesh(obj, {});
+  c->model = BuildModel(mesh.mesh, BogieDescription());
+  ModalOptions mo;
+  mo.max_frequency_hz = kModeFactor * kTopHz;
+  mo.reference_frequency_hz = kLowHz;
+  c->modes = ComputeModes(c->model.system, mo);
+  FrfRequest& r = c->request;
+  r.input_dofs = {c->Dof("primary_seat_front_left", 2), c->Dof("side_frame_middle_left", 1),
+                  c->Dof("transom_middle_front", 2)};
+  r.output_dofs = {c->Dof("primary_seat_front_left", 2), c->Dof("side_frame_middle_left", 1),
+                   c->Dof("transom_middle_front", 2),   c->Dof("side_frame_middle_right", 1),
+                   c->Dof("side_frame_middle_left", 2), c->Dof("transom_middle_rear", 2),
+                   c->Dof("air_spring_left", 2),        c->Dof("primary_seat_rear_right", 2)};
+  for (const char* k : kCorners)
+    for (int d = 0; d < 3; ++d) r.support_dofs.push_back(c->Dof(std::string("axlebox_") + k, d));
+  c->direct = std::make_unique<DirectResponse>(c->model.system);
+  // Residual vectors (static and second order, ReductionOptions) at the response DOFs too: with
+  // residuals at the loads and springs only, the truncated modes' part still reaches 0.29 dB
+  // near 930 Hz at transom_middle_rear z on the coarse mesh (printed below; with static
+  // residuals only it was 1.6 dB there, and 0.41 dB with the response DOFs added).
+  std::vector<int> residual_dofs = r.input_dofs;
+  residual_dofs.insert(residual_dofs.end(), r.output_dofs.begin(), r.output_dofs.end());
+  c->reduced = std::make_unique<ReducedModel>(c->model.system, c->modes, ReductionOptions{residual_dofs});
+  c->reduced_min = std::make_unique<ReducedModel>(c->model.system, c->modes, ReductionOptions{r.input_dofs});
+  c->freqs = FrequencyGrid(kLowHz, kTopHz, (kTopHz - kLowHz) / (lines - 1));
+  c->rd = Sweep(*c->direct, c->freqs, r);
+  c->rr = Sweep(*c->reduced, c->freqs, r);
+  c->rr_min = Sweep(*c->reduced_min, c->freqs, r);
+  return c;
+}
+
+// The committed coarse mesh (9,552 DOF): 60 lines, fast.
 class BogieFrf : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    auto c = std::make_unique<BogieCase>();
-    const LoadedMesh mesh = LoadMesh(std::string(NVH_TEST_DATA_DIR) + "/solve/bogie_frame_coarse.obj", {});
-    c->model = BuildModel(mesh.mesh, BogieDescription());
-    ModalOptions mo;
-    mo.max_frequency_hz = kModeFactor * kTopHz;
-    mo.reference_frequency_hz = kLowHz;
-    c->modes = ComputeModes(c->model.system, mo);
-    FrfRequest& r = c->request;
-    r.input_dofs = {c->Dof("primary_seat_front_left", 2), c->Dof("side_frame_middle_left", 1),
-                    c->Dof("transom_middle_front", 2)};
-    r.output_dofs = {c->Dof("primary_seat_front_left", 2), c->Dof("side_frame_middle_left", 1),
-                     c->Dof("transom_middle_front", 2),   c->Dof("side_frame_middle_right", 1),
-                     c->Dof("side_frame_middle_left", 2), c->Dof("transom_middle_rear", 2),
-                     c->Dof("air_spring_left", 2),        c->Dof("primary_seat_rear_right", 2)};
-    for (const char* k : kCorners)
-      for (int d = 0; d < 3; ++d) r.support_dofs.push_back(c->Dof(std::string("axlebox_") + k, d));
-    c->direct = std::make_unique<DirectResponse>(c->model.system);
-    // Residual vectors at the response DOFs too: with modes to only 1.5 x the top frequency and
-    // residuals at the loads and springs only, the truncated modes' dynamic part reaches 1.6 dB
-    // near 930 Hz at transom_middle_rear z (printed below; 0.14 dB with modes to 2 kHz).
-    std::vector<int> residual_dofs = r.input_dofs;
-    residual_dofs.insert(residual_dofs.end(), r.output_dofs.begin(), r.output_dofs.end());
-    c->reduced = std::make_unique<ReducedModel>(c->model.system, c->modes, ReductionOptions{residual_dofs});
-    c->reduced_min = std::make_unique<ReducedModel>(c->model.system, c->modes, ReductionOptions{r.input_dofs});
-    c->freqs = FrequencyGrid(kLowHz, kTopHz, (kTopHz - kLowHz) / 59);  // 60 lines
-    c->rd = Sweep(*c->direct, c->freqs, r);
-    c->rr = Sweep(*c->reduced, c->freqs, r);
-    c->rr_min = Sweep(*c->reduced_min, c->freqs, r);
-    case_ = std::move(c);
-  }
+  static void SetUpTestSuite() { case_ = BuildCase(std::string(NVH_TEST_DATA_DIR) + "/solve/bogie_frame_coarse.obj", 60, 1); }
   static void TearDownTestSuite() { case_.reset(); }
   static std::unique_ptr<BogieCase> case_;
 };
 std::unique_ptr<BogieCase> BogieFrf::case_;
 
-TEST_F(BogieFrf, ModelIsTheExpectedOne) {
-  const BogieCase& c = *case_;
+// The shipped mesh itself (meshes/bogie_frame.obj, 84k DOF), as the issue asks: 25 lines
+// (40.4 Hz apart), since each direct line is a complex LU of the full model. At that spacing
+// the neighbours of a sampled minimum are 40 Hz from it, so only the minimum itself is skipped.
+class BogieFrfShippedMesh : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { case_ = BuildCase(std::string(NVH_SOURCE_DIR) + "/meshes/bogie_frame.obj", 25, 0); }
+  static void TearDownTestSuite() { case_.reset(); }
+  static std::unique_ptr<BogieCase> case_;
+};
+std::unique_ptr<BogieCase> BogieFrfShippedMesh::case_;
+
+void ExpectModelIsTheExpectedOne(const BogieCase& c) {
   for (const NamedPosition& p : BogiePoints()) EXPECT_LT(c.model.point_snap_distance.at(p.name), 1e-6) << p.name;
   EXPECT_EQ(c.model.system.fd_springs.size(), 12u);  // 4 springs x 3 directions
   EXPECT_EQ(c.modes.rigid_body_count, 0);            // held by the springs on fixed axleboxes
   EXPECT_GT(c.reduced->residual_count(), 0);
-  RecordProperty("dofs", c.model.system.dof_count);
-  RecordProperty("modes", static_cast<int>(c.modes.frequencies_hz.size()));
+  ::testing::Test::RecordProperty("dofs", c.model.system.dof_count);
+  ::testing::Test::RecordProperty("modes", static_cast<int>(c.modes.frequencies_hz.size()));
 }
 
 double Db(cd a, cd b) { return 20 * std::log10(std::abs(a) / std::abs(b)); }
 
 // Largest |dB difference| of `rr` from the direct sweep over receptances and support forces,
-// skipping +-1 line around each local minimum of the direct |H| (anti-resonances, as in the
-// solve-layer tests); with `limit` > 0 each value is also checked against it.
+// skipping the lines within skip_half_width of each local minimum of the direct |H|
+// (anti-resonances, as in the solve-layer tests); with `limit` > 0 each value is also checked against it.
 double MaxDbError(const BogieCase& c, const std::vector<FrfResult>& rr, double limit, int* checked, int* total,
                   std::string* where) {
   const int n = static_cast<int>(c.freqs.size());
@@ -177,7 +194,8 @@ double MaxDbError(const BogieCase& c, const std::vector<FrfResult>& rr, double l
         for (int k = 1; k + 1 < n; ++k) {
           const double a = std::abs(get(c.rd[k])(o, i));
           if (a < std::abs(get(c.rd[k - 1])(o, i)) && a < std::abs(get(c.rd[k + 1])(o, i)))
-            for (int j = k - 1; j <= k + 1; ++j) skip[j] = true;
+            for (int j = std::max(0, k - c.skip_half_width); j <= std::min(n - 1, k + c.skip_half_width); ++j)
+              skip[j] = true;
         }
         for (int k = 0; k < n; ++k) {
           ++*total;
@@ -201,8 +219,7 @@ double MaxDbError(const BogieCase& c, const std::vector<FrfResult>& rr, double l
   return worst;
 }
 
-TEST_F(BogieFrf, ReducedMatchesDirectAwayFromAntiResonances) {
-  const BogieCase& c = *case_;
+void ExpectReducedMatchesDirect(const BogieCase& c) {
   int checked = 0, total = 0, checked_min = 0, total_min = 0;
   // 0.5 dB: the issue's acceptance limit for the reduced model.
   std::string where, where_min;
@@ -217,8 +234,7 @@ TEST_F(BogieFrf, ReducedMatchesDirectAwayFromAntiResonances) {
               where.c_str(), c.reduced_min->residual_count(), worst_min, where_min.c_str());
 }
 
-TEST_F(BogieFrf, ReciprocityDirectAndReduced) {
-  const BogieCase& c = *case_;
+void ExpectReciprocity(const BogieCase& c) {
   // (output row, load column) pairs that are each other's transpose: seat z <-> transom z,
   // side frame y <-> transom z, seat z <-> side frame y.
   const int pairs[3][4] = {{2, 0, 0, 2}, {1, 2, 2, 1}, {0, 1, 1, 0}};
@@ -253,8 +269,7 @@ cd ExpectedSupportSum(const BogieCase& c, const Eigen::VectorXcd& u, int d, doub
   return sum;
 }
 
-TEST_F(BogieFrf, SupportForcesBalanceTheLoadInTheStaticLimit) {
-  const BogieCase& c = *case_;
+void ExpectSupportForcesBalance(const BogieCase& c) {
   const StructuralSystem& s = c.model.system;
   FrfRequest req;
   req.input_dofs = {c.Dof("primary_seat_front_left", 2), c.Dof("side_frame_middle_left", 1)};
@@ -286,6 +301,36 @@ TEST_F(BogieFrf, SupportForcesBalanceTheLoadInTheStaticLimit) {
   std::printf("[bogie] static limit %.1f Hz: max |sum R - expected| %.3g N per N, inertial part %.3g\n", kStaticHz,
               worst, inertial);
 }
+
+TEST_F(BogieFrf, ModelIsTheExpectedOne) { ExpectModelIsTheExpectedOne(*case_); }
+TEST_F(BogieFrf, ReducedMatchesDirectAwayFromAntiResonances) { ExpectReducedMatchesDirect(*case_); }
+TEST_F(BogieFrf, ReciprocityDirectAndReduced) { ExpectReciprocity(*case_); }
+TEST_F(BogieFrf, SupportForcesBalanceTheLoadInTheStaticLimit) { ExpectSupportForcesBalance(*case_); }
+
+// The second-order residual vectors earn their place: against first-order (static) ones alone,
+// same modes and attachment DOFs, the worst error falls by far more than a factor of 5
+// (measured 0.41 -> 0.0068 dB), so a regression to static vectors only fails here.
+TEST_F(BogieFrf, SecondOrderResidualsBeatStaticOnes) {
+  const BogieCase& c = *case_;
+  std::vector<int> residual_dofs = c.request.input_dofs;
+  residual_dofs.insert(residual_dofs.end(), c.request.output_dofs.begin(), c.request.output_dofs.end());
+  ReductionOptions first{residual_dofs};
+  first.residual_order = 1;
+  const ReducedModel reduced1(c.model.system, c.modes, first);
+  EXPECT_EQ(2 * reduced1.residual_count(), c.reduced->residual_count());
+  const std::vector<FrfResult> rr1 = Sweep(reduced1, c.freqs, c.request);
+  int checked = 0, total = 0;
+  std::string where1, where2;
+  const double e1 = MaxDbError(c, rr1, 0, &checked, &total, &where1);
+  const double e2 = MaxDbError(c, c.rr, 0, &checked, &total, &where2);
+  std::printf("[bogie] worst |dB error|: static residuals %.4g (%s), static + second order %.4g\n", e1, where1.c_str(), e2);
+  EXPECT_LT(e2, 0.2 * e1);
+}
+
+TEST_F(BogieFrfShippedMesh, ModelIsTheExpectedOne) { ExpectModelIsTheExpectedOne(*case_); }
+TEST_F(BogieFrfShippedMesh, ReducedMatchesDirectAwayFromAntiResonances) { ExpectReducedMatchesDirect(*case_); }
+TEST_F(BogieFrfShippedMesh, ReciprocityDirectAndReduced) { ExpectReciprocity(*case_); }
+TEST_F(BogieFrfShippedMesh, SupportForcesBalanceTheLoadInTheStaticLimit) { ExpectSupportForcesBalance(*case_); }
 
 }  // namespace
 }  // namespace nvh

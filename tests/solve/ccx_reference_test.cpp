@@ -172,10 +172,10 @@ TEST(CcxReference, BogieFrameShippedMesh) {
 // Issue 3's 1 %: the bogie's first 30 elastic modes with the shear-flexible Mindlin triangle on
 // the size-factor-0.7 mesh (2x the shipped elements; committed, made by tools/ccx/run_ours.sh)
 // against CalculiX S8R, within 1 % of the interval between ccx's finest level (0.7) and its
-// Richardson value. Both sides converged to well inside 1 %: ours changes by at most 0.67 %
-// (mode 2, 0.21 % on the others) from this mesh to size factor 0.5, ccx by at most 0.75 % per
-// refinement at its finest (docs/validation.md, tables there). Measured: worst 0.71 % (mode 26,
-// below ccx's finest level, where ccx's changes do not shrink and there is no extrapolation).
+// Richardson value (four levels, size factor 1.4 to 0.5). Both sides converged to well inside
+// 1 %: ours changes by at most 0.67 % (mode 2, 0.29 % on the others) from this mesh to size
+// factor 0.5, ccx by at most 0.41 % in its last refinement (docs/validation.md, tables there).
+// Measured: worst 0.43 % (mode 26) and +0.41 % (mode 1).
 TEST(CcxReference, BogieFrameMindlinWithinOnePercent) {
   ExpectWithinReference(std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_sf0.7.obj", kBogieParts,
                         std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_s8r_reference.csv", {},
