@@ -158,16 +158,6 @@ class BogieFrf : public ::testing::Test {
 };
 std::unique_ptr<BogieCase> BogieFrf::case_;
 
-// The shipped mesh itself (meshes/bogie_frame.obj, 84k DOF), as the issue asks: 25 lines
-// (40.4 Hz apart), since each direct line is a complex LU of the full model. At that spacing
-// the neighbours of a sampled minimum are 40 Hz from it, so only the minimum itself is skipped.
-class BogieFrfShippedMesh : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { case_ = BuildCase(std::string(NVH_SOURCE_DIR) + "/meshes/bogie_frame.obj", 25, 0); }
-  static void TearDownTestSuite() { case_.reset(); }
-  static std::unique_ptr<BogieCase> case_;
-};
-std::unique_ptr<BogieCase> BogieFrfShippedMesh::case_;
 
 void ExpectModelIsTheExpectedOne(const BogieCase& c) {
   for (const NamedPosition& p : BogiePoints()) EXPECT_LT(c.model.point_snap_distance.at(p.name), 1e-6) << p.name;
@@ -327,10 +317,17 @@ TEST_F(BogieFrf, SecondOrderResidualsBeatStaticOnes) {
   EXPECT_LT(e2, 0.2 * e1);
 }
 
-TEST_F(BogieFrfShippedMesh, ModelIsTheExpectedOne) { ExpectModelIsTheExpectedOne(*case_); }
-TEST_F(BogieFrfShippedMesh, ReducedMatchesDirectAwayFromAntiResonances) { ExpectReducedMatchesDirect(*case_); }
-TEST_F(BogieFrfShippedMesh, ReciprocityDirectAndReduced) { ExpectReciprocity(*case_); }
-TEST_F(BogieFrfShippedMesh, SupportForcesBalanceTheLoadInTheStaticLimit) { ExpectSupportForcesBalance(*case_); }
+// The shipped mesh itself (meshes/bogie_frame.obj, 84k DOF), as the issue asks: 25 lines
+// (40.4 Hz apart), since each direct line is a complex LU of the full model. At that spacing
+// the neighbours of a sampled minimum are 40 Hz from it, so only the minimum itself is skipped.
+// One test (ctest runs each test in its own process, and the case costs a few minutes).
+TEST(BogieFrfShippedMesh, ReducedDirectReciprocityAndStaticLimit) {
+  const std::unique_ptr<BogieCase> c = BuildCase(std::string(NVH_SOURCE_DIR) + "/meshes/bogie_frame.obj", 25, 0);
+  ExpectModelIsTheExpectedOne(*c);
+  ExpectReducedMatchesDirect(*c);
+  ExpectReciprocity(*c);
+  ExpectSupportForcesBalance(*c);
+}
 
 }  // namespace
 }  // namespace nvh
