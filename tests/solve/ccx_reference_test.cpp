@@ -111,10 +111,11 @@ struct KnownOutlier {
 // near-degenerate pair that swaps order compares each with the nearer value.
 void ExpectWithinReference(const std::string& obj, const std::vector<PartThickness>& parts,
                            const std::string& reference_csv, const std::vector<KnownOutlier>& outliers,
-                           BendingKind bending = BendingKind::kDkt, double default_margin = kMargin) {
+                           BendingKind bending = BendingKind::kDkt, double default_margin = kMargin,
+                           ShellJunction junction = ShellJunction::kShared) {
   const Reference ref = ReadReference(reference_csv);
   ASSERT_GE(ref.finest_hz.size(), static_cast<size_t>(kElastic)) << reference_csv;
-  const OurModes ours = OurElasticModes(obj, parts, 1.1 * ref.finest_hz[kElastic - 1], ShellJunction::kShared, bending);
+  const OurModes ours = OurElasticModes(obj, parts, 1.1 * ref.finest_hz[kElastic - 1], junction, bending);
   ASSERT_GE(ours.elastic_hz.size(), static_cast<size_t>(kElastic)) << obj;
   for (int k = 0; k < kElastic; ++k) {
     const double lo = std::min(ref.extrapolated_hz[k], ref.finest_hz[k]);
@@ -180,6 +181,19 @@ TEST(CcxReference, BogieFrameMindlinWithinOnePercent) {
   ExpectWithinReference(std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_sf0.7.obj", kBogieParts,
                         std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/bogie_frame_s8r_reference.csv", {},
                         BendingKind::kMindlin, 0.01);
+}
+
+// The subframe's thin (2-3.5 mm) plates: with the DKT and shared junction rotations its four
+// local modes near 800 Hz (17-20) stay 1.3 % above ccx; with the junction drilling released as
+// ccx's knots join plates, all 30 elastic modes on the size-factor-0.7 mesh (committed) lie within
+// 1 % of the interval between ccx S8R's finest level (0.5, 841k equations) and its Richardson
+// value. Our last refinement (0.7 -> 0.5) changes these modes by at most 0.6 %, ccx's by at most
+// 1.0 % (mode 2, whose interval is therefore wide); docs/validation.md. Measured: worst -0.52 %
+// (mode 10) and +0.14 % (mode 1).
+TEST(CcxReference, RearSubframeReleasedJunctionsWithinOnePercent) {
+  ExpectWithinReference(std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/rear_subframe_sf0.7.obj", kSubframeParts,
+                        std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/rear_subframe_s8r_reference.csv", {},
+                        BendingKind::kDkt, 0.01, ShellJunction::kReleased);
 }
 
 TEST(CcxReference, RearSubframeShippedMesh) {
