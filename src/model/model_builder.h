@@ -1,6 +1,8 @@
 // Builds the StructuralSystem of a shell mesh plus extra points and elements (springs, beams,
 // point masses, rigid spiders, fixed points). Node numbering: mesh nodes first (same indices as
-// the mesh), then new nodes in the order points are listed, then intermediate beam nodes.
+// the mesh), then new nodes in the order points are listed, then intermediate beam nodes, then
+// the junction drilling nodes of ShellJunction::kReleased (which fixed points and spiders do
+// not hold: they act on the node's own six DOFs).
 // Springs act along global axes. SI units throughout.
 #pragma once
 
