@@ -17,8 +17,8 @@ const ShellSection kSection{210e9, 0.3, 7850, 0.01, 0.1};
 
 std::array<Vec3, 3> SkewTriangle() { return {Vec3{0.1, 0.2, 0.3}, {1.3, 0.4, 0.1}, {0.5, 1.1, 0.7}}; }
 
-TEST(ShellTriangle, ExactlySixRigidBodyModes) {
-  const ShellElementMatrices e = ShellTriangle(SkewTriangle(), kSection);
+void ExpectSixRigidBodyModes(const ShellSection& section) {
+  const ShellElementMatrices e = ShellTriangle(SkewTriangle(), section);
   EXPECT_LT((e.stiffness - e.stiffness.transpose()).norm(), 1e-9 * e.stiffness.norm());
   Eigen::SelfAdjointEigenSolver<Matrix18> es(e.stiffness);
   const auto& ev = es.eigenvalues();
@@ -29,9 +29,9 @@ TEST(ShellTriangle, ExactlySixRigidBodyModes) {
   EXPECT_GT(ev(6), 1e-9 * top);
 }
 
-TEST(ShellTriangle, RigidMotionsCarryNoForce) {
+void ExpectRigidMotionsCarryNoForce(const ShellSection& section) {
   const auto nodes = SkewTriangle();
-  const ShellElementMatrices e = ShellTriangle(nodes, kSection);
+  const ShellElementMatrices e = ShellTriangle(nodes, section);
   const Vec3 omega{0.3, -0.7, 0.5}, trans{1.0, 2.0, -0.5};
   Vector18 u;
   for (int n = 0; n < 3; ++n) {
@@ -43,7 +43,7 @@ TEST(ShellTriangle, RigidMotionsCarryNoForce) {
   EXPECT_LT((e.stiffness * u).norm(), 1e-12 * e.stiffness.norm() * u.norm());
 }
 
-TEST(ShellTriangle, InvariantUnderRotation) {
+void ExpectInvariantUnderRotation(const ShellSection& section) {
   const auto nodes = SkewTriangle();
   const Eigen::Matrix3d q =
       Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
@@ -52,43 +52,25 @@ TEST(ShellTriangle, InvariantUnderRotation) {
     const Eigen::Vector3d p = q * Eigen::Vector3d(nodes[n].x, nodes[n].y, nodes[n].z);
     rotated[n] = {p.x(), p.y(), p.z()};
   }
-  const Matrix18 k = ShellTriangle(nodes, kSection).stiffness;
-  const Matrix18 kr = ShellTriangle(rotated, kSection).stiffness;
+  const Matrix18 k = ShellTriangle(nodes, section).stiffness;
+  const Matrix18 kr = ShellTriangle(rotated, section).stiffness;
   Matrix18 t = Matrix18::Zero();
   for (int b = 0; b < 6; ++b) t.block<3, 3>(3 * b, 3 * b) = q;
   EXPECT_LT((kr - t * k * t.transpose()).norm(), 1e-10 * k.norm());
 }
+
+TEST(ShellTriangle, ExactlySixRigidBodyModes) { ExpectSixRigidBodyModes(kSection); }
+TEST(ShellTriangle, RigidMotionsCarryNoForce) { ExpectRigidMotionsCarryNoForce(kSection); }
+TEST(ShellTriangle, InvariantUnderRotation) { ExpectInvariantUnderRotation(kSection); }
 
 // The Mindlin bending variant: symmetric, exactly six zero modes, rigid motions force-free (the
 // tied edge shear of a rigid rotation vanishes), frame-invariant.
 TEST(ShellTriangle, MindlinBendingRigidModesAndInvariance) {
   ShellSection section = kSection;
   section.bending = BendingKind::kMindlin;
-  const auto nodes = SkewTriangle();
-  const ShellElementMatrices e = ShellTriangle(nodes, section);
-  EXPECT_LT((e.stiffness - e.stiffness.transpose()).norm(), 1e-9 * e.stiffness.norm());
-  Eigen::SelfAdjointEigenSolver<Matrix18> es(e.stiffness);
-  const auto& ev = es.eigenvalues();
-  for (int i = 0; i < 6; ++i) EXPECT_LT(std::abs(ev(i)), 1e-11 * ev(17)) << i;
-  EXPECT_GT(ev(6), 1e-9 * ev(17));
-  const Vec3 omega{0.3, -0.7, 0.5}, trans{1.0, 2.0, -0.5};
-  Vector18 u;
-  for (int n = 0; n < 3; ++n) {
-    const Vec3 d = trans + Cross(omega, nodes[n]);
-    u.segment<3>(6 * n) << d.x, d.y, d.z;
-    u.segment<3>(6 * n + 3) << omega.x, omega.y, omega.z;
-  }
-  EXPECT_LT((e.stiffness * u).norm(), 1e-12 * e.stiffness.norm() * u.norm());
-  const Eigen::Matrix3d q = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  std::array<Vec3, 3> rotated;
-  for (int n = 0; n < 3; ++n) {
-    const Eigen::Vector3d p = q * Eigen::Vector3d(nodes[n].x, nodes[n].y, nodes[n].z);
-    rotated[n] = {p.x(), p.y(), p.z()};
-  }
-  const Matrix18 kr = ShellTriangle(rotated, section).stiffness;
-  Matrix18 t = Matrix18::Zero();
-  for (int b = 0; b < 6; ++b) t.block<3, 3>(3 * b, 3 * b) = q;
-  EXPECT_LT((kr - t * e.stiffness * t.transpose()).norm(), 1e-10 * e.stiffness.norm());
+  ExpectSixRigidBodyModes(section);
+  ExpectRigidMotionsCarryNoForce(section);
+  ExpectInvariantUnderRotation(section);
 }
 
 // Pure transverse shear: w = x with zero rotations is a constant shear gamma_x = 1, for which
