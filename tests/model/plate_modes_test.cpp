@@ -40,15 +40,38 @@ double MaxRelativeError(const std::vector<double>& got, const std::vector<double
   return e;
 }
 
-TEST(PlateModes, SimplySupportedRectangleConverges) {
-  const double a = 1.0, b = 0.75;
-  const double c = std::sqrt(PlateRigidity() / (kSteel.density * kThickness));
+// Simply supported ("hard": w and the tangential rotation held) Mindlin plate, exact for mode
+// (m, n) with wavenumber k: det [A k^2 - P w^2, A k; A k, D k^2 + A - I w^2] = 0, A = 5/6 G t,
+// P = rho t, I = rho t^3 / 12; the lower root is the flexural mode.
+double MindlinSimplySupportedHz(double k, double t) {
+  const double nu = kSteel.poisson_ratio, rho = kSteel.density;
+  const double a = 5.0 / 6.0 * kSteel.youngs_modulus / (2 * (1 + nu)) * t;
+  const double d = kSteel.youngs_modulus * t * t * t / (12 * (1 - nu * nu));
+  const double p = rho * t, inertia = rho * t * t * t / 12;
+  const double b = p * (d * k * k + a) + inertia * a * k * k;
+  const double w2 = (b - std::sqrt(b * b - 4 * p * inertia * a * d * std::pow(k, 4))) / (2 * p * inertia);
+  return std::sqrt(w2) / (2 * M_PI);
+}
+
+// The six lowest simply supported frequencies of an a x b plate, Kirchhoff's closed form
+// omega_mn = k^2 sqrt(D / (rho t)) or Mindlin's exact one, Hz.
+std::vector<double> SimplySupportedModesHz(double a, double b, double t, bool kirchhoff) {
   std::vector<double> want;
-  for (int m = 1; m <= 6; ++m)
-    for (int n = 1; n <= 6; ++n)
-      want.push_back(M_PI * M_PI * (m * m / (a * a) + n * n / (b * b)) * c / (2 * M_PI));
+  const double c = std::sqrt(kSteel.youngs_modulus * t * t / (12 * (1 - 0.09)) / kSteel.density);
+  for (int m = 1; m <= 6; ++m) {
+    for (int n = 1; n <= 6; ++n) {
+      const double k2 = M_PI * M_PI * (m * m / (a * a) + n * n / (b * b));
+      want.push_back(kirchhoff ? k2 * c / (2 * M_PI) : MindlinSimplySupportedHz(std::sqrt(k2), t));
+    }
+  }
   std::sort(want.begin(), want.end());
   want.resize(6);
+  return want;
+}
+
+TEST(PlateModes, SimplySupportedRectangleConverges) {
+  const double a = 1.0, b = 0.75;
+  const std::vector<double> want = SimplySupportedModesHz(a, b, kThickness, true);
   std::vector<double> errors;
   for (int nx : {8, 16, 32}) {
     StructuralSystem s = BendingPlate(a, b, nx, nx * 3 / 4);
@@ -94,33 +117,6 @@ TEST(PlateModes, CantileverSquareMatchesLeissa) {
   EXPECT_LT(errors[2], 0.01);
 }
 
-// Simply supported ("hard": w and the tangential rotation held) Mindlin plate, exact for mode
-// (m, n) with wavenumber k: det [A k^2 - P w^2, A k; A k, D k^2 + A - I w^2] = 0, A = 5/6 G t,
-// P = rho t, I = rho t^3 / 12; the lower root is the flexural mode.
-double MindlinSimplySupportedHz(double k, double t) {
-  const double nu = kSteel.poisson_ratio, rho = kSteel.density;
-  const double a = 5.0 / 6.0 * kSteel.youngs_modulus / (2 * (1 + nu)) * t;
-  const double d = kSteel.youngs_modulus * t * t * t / (12 * (1 - nu * nu));
-  const double p = rho * t, inertia = rho * t * t * t / 12;
-  const double b = p * (d * k * k + a) + inertia * a * k * k;
-  const double w2 = (b - std::sqrt(b * b - 4 * p * inertia * a * d * std::pow(k, 4))) / (2 * p * inertia);
-  return std::sqrt(w2) / (2 * M_PI);
-}
-
-std::vector<double> MindlinSimplySupportedModes(double a, double b, double t, bool kirchhoff) {
-  std::vector<double> want;
-  const double c = std::sqrt(kSteel.youngs_modulus * t * t / (12 * (1 - 0.09)) / kSteel.density);
-  for (int m = 1; m <= 6; ++m) {
-    for (int n = 1; n <= 6; ++n) {
-      const double k2 = M_PI * M_PI * (m * m / (a * a) + n * n / (b * b));
-      want.push_back(kirchhoff ? k2 * c / (2 * M_PI) : MindlinSimplySupportedHz(std::sqrt(k2), t));
-    }
-  }
-  std::sort(want.begin(), want.end());
-  want.resize(6);
-  return want;
-}
-
 std::vector<double> SimplySupportedMindlinFe(double a, double b, int nx, double t) {
   StructuralSystem s = BendingPlate(a, b, nx, nx * 3 / 4, BendingKind::kMindlin, t);
   auto across_x = [&](const Vec3& p) { return p.x < 1e-9 || p.x > a - 1e-9; };
@@ -136,8 +132,8 @@ std::vector<double> SimplySupportedMindlinFe(double a, double b, int nx, double 
 // which lie 2-7 % below Kirchhoff's for these six modes; the DKT stays on Kirchhoff's side.
 TEST(PlateModes, MindlinThickSimplySupportedConverges) {
   const double a = 1.0, b = 0.75, t = 0.1;
-  const std::vector<double> want = MindlinSimplySupportedModes(a, b, t, false);
-  const std::vector<double> thin = MindlinSimplySupportedModes(a, b, t, true);
+  const std::vector<double> want = SimplySupportedModesHz(a, b, t, false);
+  const std::vector<double> thin = SimplySupportedModesHz(a, b, t, true);
   std::vector<double> errors;
   for (int nx : {8, 16, 32}) {
     const std::vector<double> got = SimplySupportedMindlinFe(a, b, nx, t);
@@ -157,7 +153,7 @@ TEST(PlateModes, MindlinThickSimplySupportedConverges) {
 // form within 1 % on the fine mesh (the exact Mindlin values differ from it by < 0.01 %).
 TEST(PlateModes, MindlinThinPlateDoesNotLock) {
   const double a = 1.0, b = 0.75, t = 0.002;
-  const std::vector<double> want = MindlinSimplySupportedModes(a, b, t, true);
+  const std::vector<double> want = SimplySupportedModesHz(a, b, t, true);
   std::vector<double> errors;
   for (int nx : {8, 16, 32}) {
     const std::vector<double> got = SimplySupportedMindlinFe(a, b, nx, t);
