@@ -29,6 +29,17 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# Unity (jumbo) build: each target compiles its sources in batches of 8 per translation unit, so
+# the Eigen, GoogleTest and project headers are parsed and their templates instantiated once per
+# batch instead of once per file; a fresh build takes about half the time (CONTRIBUTING.md). File-local helpers therefore need names unique within their target:
+# src/ keeps anonymous namespaces with distinct names, every test file has its own named
+# namespace. NVH_UNITY=OFF for a file-by-file build (faster incremental rebuilds of one file).
+option(NVH_UNITY "Compile each target's sources in batches (unity build)" ON)
+if(NVH_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()
+
 # Eigen is parsed by most translation units of model, solve, analysis, app and the tests (about
 # 2 s each): those targets precompile it once (NVH_PCH=OFF to compare build times).
 option(NVH_PCH "Precompile Eigen and the standard headers in the Eigen-heavy targets" ON)

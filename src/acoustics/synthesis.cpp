@@ -9,12 +9,12 @@
 #include <utility>
 
 #include "acoustics/fft.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kMaxSamples = 1e9;  // beyond this the vectors alone would exhaust memory
 
 void CheckTable(const PsdSynthesisSettings& s) {

@@ -9,6 +9,8 @@
 
 #include "acoustics/ride_comfort.h"
 #include "analysis/coach_ride_internal.h"
+#include "analysis/frequency_grid.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/damped_modes.h"
 #include "solve/guyan.h"
@@ -18,14 +20,6 @@ namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
-
-std::vector<double> LogGrid(double lo, double hi, int n) {
-  std::vector<double> f(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i)
-    f[static_cast<size_t>(i)] = lo * std::pow(hi / lo, n > 1 ? double(i) / (n - 1) : 0.0);
-  return f;
-}
 
 struct RealModes {
   Eigen::VectorXd hz;
@@ -261,7 +255,7 @@ CoachRideResult RunCoachRide(const CoachRideSettings& s) {
   const GuyanReduction g = GuyanReduce(m.stiffness, m.mass, m.masters, s.where);
   out.modes = Modes(s, m, g, &out.reduced_dofs);
   for (double x : m.wheel_x) out.wheel_delay_s.push_back((x - m.wheel_x[0]) / s.speed);
-  out.frequency_hz = LogGrid(s.f_lo_hz, s.f_hi_hz, s.frequency_points);
+  out.frequency_hz = LogSpacedLines(s.f_lo_hz, s.f_hi_hz, s.frequency_points);
   for (double f : out.frequency_hz) {
     out.vertical_input_psd.push_back(TemporalPsd(s.vertical, s.speed, f));
     out.lateral_input_psd.push_back(TemporalPsd(s.lateral, s.speed, f));

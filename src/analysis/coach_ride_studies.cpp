@@ -6,13 +6,13 @@
 
 #include "acoustics/ride_comfort.h"
 #include "analysis/coach_ride_internal.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 Eigen::MatrixXcd Dynamic(const CoachModel& m, double w) {
   return m.stiffness.cast<cd>() * cd(1, m.loss_factor) + m.damping.cast<cd>() * cd(0, w) -

@@ -6,12 +6,11 @@
 #include <numbers>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 // Kalker (1990) Table E.3: C11 and C22 for nu = 0, 0.25, 0.5. Rows g = 0.1, 0.2, ..., 1.0;
 // table 0 is a/b = g (a < b), table 1 is b/a = g (a > b).

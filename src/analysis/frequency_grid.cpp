@@ -78,4 +78,11 @@ std::vector<SampledPeak> UnderResolvedPeaks(const std::vector<double>& l, int mi
   return out;
 }
 
+std::vector<double> LogSpacedLines(double lo, double hi, int n) {
+  std::vector<double> f(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    f[static_cast<size_t>(i)] = lo * std::pow(hi / lo, n > 1 ? double(i) / (n - 1) : 0.0);
+  return f;
+}
+
 }  // namespace nvh

@@ -26,6 +26,9 @@ namespace nvh {
 // Half power below a peak: 10 lg 2 dB.
 inline constexpr double kHalfPowerDb = 3.0102999566398120;
 
+// n lines from lo to hi (both kept), equally spaced on a log axis; n = 1 gives {lo}. 0 < lo < hi.
+std::vector<double> LogSpacedLines(double lo, double hi, int n);
+
 struct GridResonance {
   double frequency_hz = 0;  // f_n
   double loss_factor = 0;   // eta_n (modal, effective); <= 0: an undamped mode, not refined

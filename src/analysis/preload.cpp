@@ -5,16 +5,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/format.h"
 
 namespace nvh {
 namespace {
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 std::string Entry(const std::string& where, const char* column, size_t i) {
   return where + "." + column + "[" + std::to_string(i) + "]";
@@ -28,22 +22,23 @@ void RequireColumn(const std::string& where, const char* column, const std::vect
       throw InputError(Entry(where, column, i), std::string("expected a finite value in ") + unit);
     }
     if (positive && !(v[i] > 0.0)) {
-      throw InputError(Entry(where, column, i),
-                       std::string("expected a positive value in ") + unit + ", got " + Num(v[i]));
+      throw InputError(Entry(where, column, i), std::string("expected a positive value in ") +
+                                                    unit + ", got " + Fmt(v[i], "%.6g"));
     }
     if (increasing && i > 0 && !(v[i] > v[i - 1])) {
       throw InputError(Entry(where, column, i),
                        std::string("expected strictly increasing values (monotonic table), got ") +
-                           Num(v[i]) + " " + unit + " after " + Num(v[i - 1]) + " " + unit);
+                           Fmt(v[i], "%.6g") + " " + unit + " after " + Fmt(v[i - 1], "%.6g") +
+                           " " + unit);
     }
   }
 }
 
 void RequireInRange(const std::string& where, const std::vector<double>& preload, double p) {
   if (!(std::isfinite(p) && p >= preload.front() && p <= preload.back())) {
-    throw InputError(where + ".preload", "preload " + Num(p) + " N is outside the table's range [" +
-                                             Num(preload.front()) + ", " + Num(preload.back()) +
-                                             "] N");
+    throw InputError(where + ".preload",
+                     "preload " + Fmt(p, "%.6g") + " N is outside the table's range [" +
+                         Fmt(preload.front(), "%.6g") + ", " + Fmt(preload.back(), "%.6g") + "] N");
   }
 }
 

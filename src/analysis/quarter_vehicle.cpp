@@ -6,6 +6,8 @@
 #include <memory>
 #include <numbers>
 
+#include "analysis/frequency_grid.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/force_law.h"
 #include "model/lumped_model.h"
@@ -17,8 +19,6 @@
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 2 * std::numbers::pi;
 
 void Check(const QuarterVehicleSettings& s) {
   auto fail = [&](const std::string& what) { throw InputError(s.where, what); };
@@ -94,12 +94,6 @@ std::vector<QuarterVehicleMode> Modes(const AssembledLumped& a) {
     m.undamped_frequency_hz = damped.undamped_frequency_hz(n);
   }
   return modes;
-}
-
-std::vector<double> LogGrid(double lo, double hi, int n) {
-  std::vector<double> f(n);
-  for (int i = 0; i < n; ++i) f[i] = lo * std::pow(hi / lo, static_cast<double>(i) / (n - 1));
-  return f;
 }
 
 std::vector<double> LinearGrid(double lo, double hi, int n) {
@@ -268,7 +262,7 @@ RideResponse RideOver(const QuarterVehicleSettings& s, const AssembledLumped& a)
     throw InputError(s.where, "the ride needs a speed > 0 and a band 0 < f_lo < f_hi");
   RideResponse r;
   r.speed = ride.speed;
-  r.frequency_hz = LogGrid(ride.f_lo_hz, ride.f_hi_hz, ride.frequency_points);
+  r.frequency_hz = LogSpacedLines(ride.f_lo_hz, ride.f_hi_hz, ride.frequency_points);
   const int rows[2] = {a.FreeIndex("bogie"), a.FreeIndex("body")};
   for (double f : r.frequency_hz) {
     const double g = TemporalPsd(ride.irregularity, ride.speed, f);
@@ -321,7 +315,7 @@ QuarterVehicleResult RunQuarterVehicle(const QuarterVehicleSettings& s) {
     r.stage_damping_ratio[i] = c[i] / (2 * std::sqrt(k[i] * m[i]));
   }
   r.modes = Modes(a);
-  r.frequency_hz = LogGrid(s.f_lo_hz, s.f_hi_hz, s.frequency_points);
+  r.frequency_hz = LogSpacedLines(s.f_lo_hz, s.f_hi_hz, s.frequency_points);
   ExactCurves(a, r.frequency_hz, r.exact);
   for (int i = 0; i < 2; ++i)
     r.stage[i] = StageCurve(r.frequency_hz, r.modes[0].frequency_hz, r.stage_damping_ratio[i]);

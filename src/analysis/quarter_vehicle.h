@@ -29,6 +29,9 @@
 
 namespace nvh {
 
+// The two masses, bogie first (names of the results.json sections and table rows).
+inline constexpr const char* kQuarterVehicleMasses[2] = {"bogie", "body"};
+
 // The ride over a random track: the irregularity passed at `speed`.
 struct QuarterVehicleRide {
   IrregularityPsd irregularity;

@@ -13,6 +13,7 @@
 #include "acoustics/weighting.h"
 #include "analysis/mode_source.h"
 #include "analysis/moving_roughness.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "model/dof.h"
@@ -25,7 +26,6 @@ namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 2 * std::numbers::pi;
 
 // A stiffness law frozen at one frequency: the "constant stiffness" variant of a spring.
 class FrozenStiffness final : public StiffnessLaw {

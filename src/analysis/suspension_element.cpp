@@ -7,18 +7,12 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/format.h"
 
 namespace nvh {
 namespace {
 
 using Complex = std::complex<double>;
-
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 std::string Indexed(const std::string& where, const char* list, size_t i, const char* key) {
   return where + "." + list + "[" + std::to_string(i) + "]" + (key[0] ? "." : "") + key;
@@ -26,15 +20,15 @@ std::string Indexed(const std::string& where, const char* list, size_t i, const 
 
 void RequirePositive(double v, const std::string& where, const char* unit) {
   if (!(std::isfinite(v) && v > 0.0)) {
-    throw InputError(
-        where, std::string("expected a positive finite value in ") + unit + ", got " + Num(v));
+    throw InputError(where, std::string("expected a positive finite value in ") + unit + ", got " +
+                                Fmt(v, "%.6g"));
   }
 }
 
 void RequireNonNegative(double v, const std::string& where, const char* unit) {
   if (!(std::isfinite(v) && v >= 0.0)) {
-    throw InputError(where,
-                     std::string("expected a finite value >= 0 in ") + unit + ", got " + Num(v));
+    throw InputError(
+        where, std::string("expected a finite value >= 0 in ") + unit + ", got " + Fmt(v, "%.6g"));
   }
 }
 
@@ -138,7 +132,7 @@ SuspensionElement::SuspensionElement(ElementChain chain) : chain_(std::move(chai
 TwoPortStiffness SuspensionElement::At(double frequency_hz) const {
   if (!(std::isfinite(frequency_hz) && frequency_hz >= 0.0)) {
     throw InputError(chain_.where + ".frequency",
-                     "expected a finite frequency >= 0 Hz, got " + Num(frequency_hz));
+                     "expected a finite frequency >= 0 Hz, got " + Fmt(frequency_hz, "%.6g"));
   }
   const double omega = 2.0 * std::numbers::pi * frequency_hz;
   const std::vector<Complex> inertia = NodeInertia(chain_, omega);
@@ -151,7 +145,7 @@ TwoPortStiffness SuspensionElement::At(double frequency_hz) const {
     const Complex d = a.k22 + inertia[j] + b.k11;
     if (d == Complex(0.0, 0.0)) {
       throw SolveError("suspension element " + chain_.where + ": internal node " +
-                       std::to_string(j) + " is singular at " + Num(frequency_hz) +
+                       std::to_string(j) + " is singular at " + Fmt(frequency_hz, "%.6g") +
                        " Hz (undamped resonance; give the layers a loss factor > 0)");
     }
     a = {a.k11 - a.k12 * a.k12 / d, b.k22 - b.k12 * b.k12 / d, a.k12 * b.k12 / d};
@@ -160,7 +154,8 @@ TwoPortStiffness SuspensionElement::At(double frequency_hz) const {
   for (const Complex& k : {a.k11, a.k22, a.k12}) {
     if (!(std::isfinite(k.real()) && std::isfinite(k.imag()))) {
       throw SolveError("suspension element " + chain_.where + ": non-finite stiffness at " +
-                       Num(frequency_hz) + " Hz (undamped rod resonance; use a loss factor > 0)");
+                       Fmt(frequency_hz, "%.6g") +
+                       " Hz (undamped rod resonance; use a loss factor > 0)");
     }
   }
   return a;
@@ -277,14 +272,14 @@ void ValidateFrequencies(const std::string& where, const std::vector<double>& f)
     const std::string key = Indexed(where, "frequencies", i, "");
     RequirePositive(f[i], key, "Hz");
     if (i > 0 && !(f[i] > f[i - 1])) {
-      throw InputError(key, "expected strictly increasing frequencies, got " + Num(f[i]) +
-                                " Hz after " + Num(f[i - 1]) + " Hz");
+      throw InputError(key, "expected strictly increasing frequencies, got " + Fmt(f[i], "%.6g") +
+                                " Hz after " + Fmt(f[i - 1], "%.6g") + " Hz");
     }
   }
 }
 
-ElementSpectrum Spectrum(const LayeredElementSpec& spec, Direction direction, double target,
-                         ElementModel model, const std::vector<double>& frequency_hz) {
+ElementSpectrum SpectrumOf(const LayeredElementSpec& spec, Direction direction, double target,
+                           ElementModel model, const std::vector<double>& frequency_hz) {
   const SuspensionElement element(BuildChain(spec, target, model));
   std::vector<Complex> k11, k22, k12;
   for (double f : frequency_hz) {
@@ -318,7 +313,7 @@ std::vector<ElementSpectrum> ComputeElementSpectra(const LayeredElementSpec& spe
   for (Direction d : {Direction::kVertical, Direction::kLateral}) {
     const double kt = d == Direction::kVertical ? target.vertical : target.lateral;
     for (ElementModel m : {ElementModel::kMassSpring, ElementModel::kWave}) {
-      out.push_back(Spectrum(spec, d, kt, m, frequency_hz));
+      out.push_back(SpectrumOf(spec, d, kt, m, frequency_hz));
     }
   }
   return out;

@@ -6,13 +6,13 @@
 #include <numbers>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr int kHalfBand = 3;  // rail DOFs couple to at most 3 neighbours
 constexpr int kBandWidth = 2 * kHalfBand + 1;
 

@@ -3,12 +3,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 2 * std::numbers::pi;
 
 // The spatial frequency of a wavelength in the PSD's unit.
 double SpatialFrequency(const IrregularityPsd& psd, double wavelength) {

@@ -6,13 +6,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 const char* const kDirection[6] = {"x", "y", "z", "rx", "ry", "rz"};
 
 // The direction whose DOFs carry the largest share of the mode's kinetic energy (rotations

@@ -12,6 +12,7 @@
 #include "acoustics/power_flow.h"
 #include "acoustics/transfer.h"
 #include "acoustics/welch.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/force_law.h"
 #include "model/maxwell_series.h"
@@ -22,7 +23,6 @@ namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 constexpr int kFrame = 0, kBody = 6, kPin = 12, kRod = 18;  // first DOF of each block
 
 // Row of u_P along d (0-5) for a rigid body whose six DOFs start at `first`, reference point R.

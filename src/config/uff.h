@@ -44,6 +44,9 @@ struct UffAxis {
 
 // Ordinate data type of dataset 58 record 7, field 1.
 enum class UffOrdinate { kRealSingle = 2, kRealDouble = 4, kComplexSingle = 5, kComplexDouble = 6 };
+inline bool IsComplex(UffOrdinate o) {
+  return o == UffOrdinate::kComplexSingle || o == UffOrdinate::kComplexDouble;
+}
 
 // Dataset 58 (or 58b when `binary`): a function at nodal DOFs.
 struct UffFunction {

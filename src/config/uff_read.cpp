@@ -107,10 +107,6 @@ size_t ReadFunctionHeader(Cursor& c, UffFunction& f) {
   return static_cast<size_t>(n);
 }
 
-bool IsComplex(UffOrdinate o) {
-  return o == UffOrdinate::kComplexSingle || o == UffOrdinate::kComplexDouble;
-}
-
 // Values per point in the data records: x (uneven only), then real and imaginary (complex only).
 size_t ValuesPerPoint(const UffFunction& f) {
   return (f.even ? 0 : 1) + (IsComplex(f.ordinate) ? 2 : 1);

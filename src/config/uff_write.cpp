@@ -33,9 +33,6 @@ void WriteUnits(const UffUnits& u, std::string& out) {
   out += D25(u.temperature_offset) + "\n";
 }
 
-bool IsComplex(UffOrdinate o) {
-  return o == UffOrdinate::kComplexSingle || o == UffOrdinate::kComplexDouble;
-}
 bool IsSingle(UffOrdinate o) {
   return o == UffOrdinate::kRealSingle || o == UffOrdinate::kComplexSingle;
 }

@@ -1,5 +1,6 @@
 add_library(nvh_core STATIC
   error.cpp
+  file_read.cpp
   paths.cpp
   png.cpp  # PNG codec for Image (libpng stays inside png.cpp)
   results.cpp

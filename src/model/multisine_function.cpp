@@ -5,13 +5,10 @@
 #include <numbers>
 #include <utility>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-constexpr double kPi = std::numbers::pi;
-}  // namespace
-
 MultisineFunction::MultisineFunction(std::vector<MultisineLine> lines, double start_time,
                                      double fade_time, const std::string& where)
     : lines_(std::move(lines)), start_(start_time), fade_(fade_time) {

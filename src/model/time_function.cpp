@@ -5,12 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 void RequireFinite(double x, const std::string& where, const std::string& what) {
   if (!std::isfinite(x)) throw InputError(where, what + " must be finite");

@@ -11,7 +11,7 @@ bool Finite(Point2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
-constexpr float kPi = 3.14159265358979f;
+constexpr float kPiF = 3.14159265358979f;
 
 }  // namespace
 
@@ -43,7 +43,7 @@ void Canvas::FillConvexPolygon(const std::vector<Point2>& points, Colour colour)
 void Canvas::FillCircle(Point2 centre, float r, Colour colour) {
   std::vector<Point2> disc;
   for (int k = 0; k < 24; ++k) {
-    const float a = kPi * static_cast<float>(k) / 12;
+    const float a = kPiF * static_cast<float>(k) / 12;
     disc.push_back({centre.x + r * std::cos(a), centre.y + r * std::sin(a)});
   }
   FillConvexPolygon(disc, colour);
@@ -77,7 +77,7 @@ void Canvas::Polyline(const std::vector<Point2>& points, float w, Colour colour)
     if (joint && w > 1.5f) {
       std::vector<Point2> disc;
       for (int k = 0; k < 8; ++k) {
-        const float a = kPi * k / 4;
+        const float a = kPiF * k / 4;
         disc.push_back(
             {points[i + 1].x + w / 2 * std::cos(a), points[i + 1].y + w / 2 * std::sin(a)});
       }
@@ -114,7 +114,7 @@ void Canvas::Text(std::string_view utf8, float x, float y, const TextStyle& styl
       oy = atlas.descender;
       break;
   }
-  const float angle = style.rotation_deg * kPi / 180;
+  const float angle = style.rotation_deg * kPiF / 180;
   float ca = std::cos(angle), sa = std::sin(angle);
   const bool upright = style.rotation_deg == 0;
   // Quarter turns are exact, so that (like upright text) glyph texels land 1:1 on pixels.

@@ -6,16 +6,13 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_read.h"
 
 namespace nvh {
 namespace {
 
 std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError(path.string(), "shader file missing or unreadable");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return buffer.str();
+  return ReadWholeFile(path, "shader file missing or unreadable");
 }
 
 std::string ShaderLog(GLuint shader) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "render/gl_context.h"
@@ -12,8 +13,6 @@
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586476925;
 
 std::string FormatScale(double s) {
   // Three significant figures, without exponent notation for the usual 10..1e6 range.

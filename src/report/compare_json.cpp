@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_read.h"
 
 namespace nvh {
 namespace {
@@ -95,14 +96,6 @@ Json Parse(const std::string& text, const std::string& where) {
   }
 }
 
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open JSON file for reading");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 }  // namespace
 
 bool NumbersAgree(double a, double b, double rtol) {
@@ -122,8 +115,9 @@ JsonComparison CompareJsonText(const std::string& baseline, const std::string& c
 
 JsonComparison CompareJsonFiles(const std::filesystem::path& baseline,
                                 const std::filesystem::path& current, double rtol) {
-  return CompareJsonText(Slurp(baseline), Slurp(current), rtol, baseline.string(),
-                         current.string());
+  const char* const kCannotOpen = "cannot open JSON file for reading";
+  return CompareJsonText(ReadWholeFile(baseline, kCannotOpen), ReadWholeFile(current, kCannotOpen),
+                         rtol, baseline.string(), current.string());
 }
 
 }  // namespace nvh

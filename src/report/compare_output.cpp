@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_read.h"
 #include "core/format.h"
 #include "report/compare_tree.h"
+#include "report/mustache_data.h"
 #include "report/report.h"
 
 namespace nvh {
@@ -20,9 +22,6 @@ using kainjow::mustache::data;
 using kainjow::mustache::mustache;
 using Json = nlohmann::ordered_json;
 
-data List() {
-  return data(data::type::list);
-}
 data Bool(bool b) {
   return b ? data::type::bool_true : data::type::bool_false;
 }
@@ -98,7 +97,7 @@ data JsonSection(const FileComparison& f, const std::string& id) {
   d.set("id", id);
   d.set("path", f.path);
   d.set("within", std::to_string(f.json.numbers_within_tolerance));
-  data rows = List();
+  data rows = MustacheList();
   for (const ValueChange& c : f.json.changes) {
     data r;
     r.set("path", c.path.empty() ? "/" : c.path);
@@ -122,11 +121,7 @@ std::vector<size_t> TriageOrder(const TreeComparison& c) {
 }
 
 std::string ReadTemplate(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "report template not found");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return ReadWholeFile(file, "report template not found");
 }
 
 data PageData(const TreeComparison& c, const fs::path& baseline, const fs::path& current,
@@ -145,7 +140,8 @@ data PageData(const TreeComparison& c, const fs::path& baseline, const fs::path&
     d.set(std::string("n_") + FileStatusName(s), std::to_string(c.Count(s)));
   }
   d.set("n_ignored", std::to_string(c.ignored.size()));
-  data rows = List(), images = List(), jsons = List(), errors = List();
+  data rows = MustacheList(), images = MustacheList(), jsons = MustacheList(),
+       errors = MustacheList();
   for (size_t i : TriageOrder(c)) {
     const FileComparison& f = c.files[i];
     const std::string id = "f" + std::to_string(i);
@@ -177,7 +173,7 @@ data PageData(const TreeComparison& c, const fs::path& baseline, const fs::path&
   d.set("limit", o.max_diff_pixels >= 0 ? std::to_string(o.max_diff_pixels) + " pixels"
                                         : Fmt(100 * o.max_diff_ratio, "%g %% of the pixels"));
   d.set("rtol", Fmt(o.rtol, "%g"));
-  data ignore = List();
+  data ignore = MustacheList();
   for (const auto& g : o.ignore) ignore.push_back(data("text", g));
   d.set("ignore", ignore);
   return d;

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/file_read.h"
 #include "core/png.h"
 
 namespace nvh {
@@ -50,12 +51,6 @@ FileKind KindOf(const std::string& rel) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".json" ? FileKind::kJson : FileKind::kOther;
-}
-
-std::string Slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "cannot open file for reading");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 bool ImageBeyondLimits(const ImageFileComparison& r, const TreeCompareOptions& o) {
@@ -110,7 +105,8 @@ FileComparison ComparePair(const fs::path& baseline, const fs::path& current,
   const fs::path a = baseline / rel, b = current / rel;
   try {
     // Identical bytes need no decoding: the common case of a nightly tree, and the cheap one.
-    const std::string bytes_a = Slurp(a), bytes_b = Slurp(b);
+    const std::string bytes_a = ReadWholeFile(a, "cannot open file for reading"),
+                      bytes_b = ReadWholeFile(b, "cannot open file for reading");
     if (bytes_a == bytes_b) return f;
     if (f.kind == FileKind::kImage) {
       CompareImagePair(a, b, o, f);

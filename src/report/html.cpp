@@ -6,7 +6,9 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/file_read.h"
 #include "core/format.h"
+#include "report/mustache_data.h"
 #include "report/report.h"
 
 namespace nvh {
@@ -17,12 +19,7 @@ using kainjow::mustache::data;
 using kainjow::mustache::mustache;
 
 std::string ReadTemplate(const fs::path& dir, const std::string& name) {
-  const fs::path file = dir / name;
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), "report template not found");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return ReadWholeFile(dir / name, "report template not found");
 }
 
 std::string Render(const fs::path& dir, const std::string& name, const data& d) {
@@ -35,19 +32,15 @@ std::string Render(const fs::path& dir, const std::string& name, const data& d) 
   return out;
 }
 
-data List() {
-  return data(data::type::list);
-}
-
 data TableData(const ReportTable& t) {
   data d;
   d.set("caption", t.caption);
-  data header = List();
+  data header = MustacheList();
   for (const auto& h : t.header) header.push_back(data("text", h));
   d.set("header", header);
-  data rows = List();
+  data rows = MustacheList();
   for (const auto& r : t.rows) {
-    data cells = List();
+    data cells = MustacheList();
     for (const auto& c : r) cells.push_back(data("text", c));
     data row;
     row.set("cells", cells);
@@ -66,10 +59,10 @@ std::string RenderScenarioHtml(const ScenarioPage& page, const fs::path& templat
   d.set("description", page.description);
   d.set("scenario_file", page.scenario_file);
   d.set("synthetic", page.synthetic ? data::type::bool_true : data::type::bool_false);
-  data notices = List();
+  data notices = MustacheList();
   for (const auto& n : page.notices) notices.push_back(data("text", n));
   d.set("notices", notices);
-  data figures = List();
+  data figures = MustacheList();
   for (const auto& f : page.figures) {
     data fd;
     fd.set("file", f.file);
@@ -79,11 +72,11 @@ std::string RenderScenarioHtml(const ScenarioPage& page, const fs::path& templat
     figures.push_back(fd);
   }
   d.set("figures", figures);
-  data groups = List();
+  data groups = MustacheList();
   for (const auto& g : page.animations) {
     data gd;
     gd.set("caption", g.caption);
-    data players = List();
+    data players = MustacheList();
     for (const auto& a : g.players) {
       data pd;
       pd.set("animation_file", a.animation_file);
@@ -105,10 +98,10 @@ std::string RenderScenarioHtml(const ScenarioPage& page, const fs::path& templat
         page.animations.empty() ? std::string() : ReadTemplate(template_dir, "ods_player.js"));
   d.set("player_css",
         page.animations.empty() ? std::string() : ReadTemplate(template_dir, "ods_player.css"));
-  data tables = List();
+  data tables = MustacheList();
   for (const auto& t : page.tables) tables.push_back(TableData(t));
   d.set("tables", tables);
-  data settings = List();
+  data settings = MustacheList();
   for (const auto& [k, v] : page.settings) {
     data row;
     row.set("key", k);
@@ -124,7 +117,7 @@ std::string RenderScenarioHtml(const ScenarioPage& page, const fs::path& templat
 std::string RenderIndexHtml(const std::vector<IndexEntry>& entries, const std::string& timestamp,
                             const std::string& software_version, const fs::path& template_dir) {
   data d;
-  data rows = List();
+  data rows = MustacheList();
   int failed = 0;
   for (const auto& e : entries) {
     data r;

@@ -7,13 +7,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 2 * std::numbers::pi;
 
 // Roots kept: Im s > 0, or real and negative (overdamped); sorted by |s|.
 std::vector<Eigen::Index> PhysicalRoots(const Eigen::VectorXcd& s) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/dof_partition.h"
 #include "solve/response_internal.h"
@@ -11,12 +12,6 @@
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
-// Below this UMFPACK pivot ratio D(w) is treated as singular: the pivots of an unsupported
-// rigid motion at w = 0 are rounding noise (~1e-16 of the largest), while the stiffness ratios of
-// real FE models (rotations vs translations) stay well above it.
-constexpr double kSingularRcond = 1e-14;
 
 // Position of entry (row, col) in a compressed matrix's value array.
 int EntryIndex(const SparseMatrixR& a, int row, int col) {

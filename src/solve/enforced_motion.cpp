@@ -6,18 +6,29 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/direct_response.h"
 #include "solve/dof_partition.h"
+#include "solve/response_internal.h"
 #include "solve/sparse_factor.h"
 
 namespace nvh {
-namespace {
+// A named namespace, not an anonymous one: the Impl classes below hold a PrescribedField.
+namespace enforced_motion_detail {
 
-constexpr double kTwoPi = 6.283185307179586;
-const std::complex<double> kI(0, 1);
-// Below this reciprocal condition number the reduced modal block is treated as singular.
-constexpr double kSingularRcond = 1e-14;
+// X, the prescribed columns of F in the held system's partition: the full displacement a unit
+// motion of prescribed DOF k causes with every free DOF at rest (1 at p_k, and the coefficients of
+// the rigid-link slaves that follow it).
+struct PrescribedField {
+  std::vector<std::vector<DofTerm>> columns;  // per prescribed k: (full DOF, coefficient)
+  std::vector<std::vector<DofTerm>> rows;     // per full DOF: (k, coefficient)
+};
+
+}  // namespace enforced_motion_detail
+using enforced_motion_detail::PrescribedField;
+
+namespace {
 
 void CheckFrequency(double f, const char* solver) {
   if (!(f >= 0) || !std::isfinite(f))
@@ -39,14 +50,6 @@ void CheckOutputs(const StructuralSystem& s, const std::vector<int>& outputs, co
       throw InputError(std::string(solver) + ": output DOF " + std::to_string(d),
                        "a DOF within 0.." + std::to_string(s.dof_count - 1));
 }
-
-// X, the prescribed columns of F in the held system's partition: the full displacement a unit
-// motion of prescribed DOF k causes with every free DOF at rest (1 at p_k, and the coefficients of
-// the rigid-link slaves that follow it).
-struct PrescribedField {
-  std::vector<std::vector<DofTerm>> columns;  // per prescribed k: (full DOF, coefficient)
-  std::vector<std::vector<DofTerm>> rows;     // per full DOF: (k, coefficient)
-};
 
 PrescribedField MakePrescribedField(const DofPartition& held, const std::vector<int>& p) {
   std::vector<int> k_of_fixed(static_cast<size_t>(held.fixed_count()), -1);

@@ -3,13 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/response_internal.h"
 
 namespace nvh {
-namespace {
-constexpr double kTwoPi = 6.283185307179586;
-}
+namespace {}
 
 std::vector<FrfResult> Sweep(const FrequencyResponseSolver& solver,
                              const std::vector<double>& frequencies_hz, const FrfRequest& request) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "solve/dof_partition.h"
@@ -14,8 +15,6 @@
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 // f(t) times a fixed factor: a physical force history seen by one reduced coordinate.
 class ScaledHistory final : public TimeFunction {

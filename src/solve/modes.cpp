@@ -10,6 +10,7 @@
 #include <numeric>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/dof_partition.h"
 #include "solve/modes_internal.h"
@@ -17,8 +18,6 @@
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 double Seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <numeric>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 // A deterministic sign: the largest component (first one on ties) is positive.
 void FixSign(Eigen::Ref<Eigen::VectorXd> v) {

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "solve/reduced_internal.h"
+#include "solve/response_internal.h"
 #include "solve/sparse_factor.h"
 
 namespace nvh {
@@ -16,8 +17,6 @@ namespace {
 // rounding noise (its DOF is already represented by the modes) and is dropped: a norm ratio of
 // 1e-10, far above the ~1e-16 of cancellation noise and far below real residual flexibility.
 constexpr double kDropGram = 1e-20;
-// Below this reciprocal condition number the reduced dynamic stiffness is treated as singular.
-constexpr double kSingularRcond = 1e-14;
 
 // M-orthogonalises `psi` against the M-orthonormal `phi` (two passes of classical Gram-Schmidt).
 void OrthogonaliseAgainst(const Eigen::MatrixXd& phi, const SparseMatrixR& m,

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/dof_partition.h"
 #include "solve/reduced_internal.h"
@@ -15,10 +16,6 @@
 namespace nvh {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
-const std::complex<double> kI(0, 1);
-// Below this reciprocal condition number a dense (reduced or spring-sized) system is singular.
-constexpr double kSingularRcond = 1e-14;
 // When w^2 comes this close (relative) to an eigenvalue of the spring-reference reduced matrix,
 // the Woodbury form loses digits to cancellation; that frequency is solved densely instead.
 constexpr double kNearPole = 1e-8;

@@ -10,6 +10,12 @@
 
 namespace nvh {
 
+// Below this reciprocal condition number (dense LU of a reduced or spring-sized system) or
+// UMFPACK pivot ratio (sparse D(w)) a system is treated as singular: an unsupported rigid motion
+// at w = 0 gives rounding noise (~1e-16 of the largest pivot), while the stiffness ratios of real
+// FE models (rotations against translations) stay well above it.
+inline constexpr double kSingularRcond = 1e-14;
+
 // Throws InputError for DOFs out of range, support DOFs that are not fixed, bad load shapes.
 void ValidateRequest(const StructuralSystem& system, const DofPartition& dofs,
                      const FrfRequest& request);

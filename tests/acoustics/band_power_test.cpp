@@ -10,7 +10,7 @@
 #include "acoustics/levels.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_band_power_test {
 
 // Sums of a few thousand products in double: 1e-12 relative covers the rounding.
 constexpr double kRelTol = 1e-12;
@@ -135,5 +135,5 @@ TEST(BandPower, OverallLevelOverABandRange) {
   EXPECT_EQ(OverallLevelInRangeDb(bands, levels, {1000.0, 2000.0}), kLevelFloorDb);
 }
 
-}  // namespace
+}  // namespace acoustics_band_power_test
 }  // namespace nvh

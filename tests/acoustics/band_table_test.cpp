@@ -11,7 +11,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_band_table_test {
 
 Spectrum Lines(std::vector<double> f, std::vector<double> v) {
   Spectrum s;
@@ -127,5 +127,5 @@ TEST(BandTable, EmptyRangeAndShortPsdAreInputErrors) {
   EXPECT_THROW(ComputeBandTable(Lines({0.0}, {1.0}), dc_only), InputError);
 }
 
-}  // namespace
+}  // namespace acoustics_band_table_test
 }  // namespace nvh

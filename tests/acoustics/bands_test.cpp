@@ -8,7 +8,7 @@
 #include <cmath>
 
 namespace nvh {
-namespace {
+namespace acoustics_bands_test {
 
 const double kG = std::pow(10.0, 3.0 / 10.0);
 
@@ -115,5 +115,5 @@ TEST(Bands, RangeSelectsBandsByNominalMidband) {
   EXPECT_EQ(twelfths[0].index, 0);
 }
 
-}  // namespace
+}  // namespace acoustics_bands_test
 }  // namespace nvh

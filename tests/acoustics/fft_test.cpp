@@ -11,7 +11,7 @@
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_fft_test {
 
 // Direct O(N^2) sum of the definition in long double: a second method.
 std::vector<std::complex<long double>> DirectDft(const std::vector<double>& x) {
@@ -98,5 +98,5 @@ TEST(Fft, PlansMadeOnSeveralThreadsAtOnceGiveTheSerialResults) {
   for (int m : mismatches) EXPECT_EQ(m, 0);
 }
 
-}  // namespace
+}  // namespace acoustics_fft_test
 }  // namespace nvh

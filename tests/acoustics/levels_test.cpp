@@ -10,7 +10,7 @@
 #include <vector>
 
 namespace nvh {
-namespace {
+namespace acoustics_levels_test {
 
 // Closed forms evaluated in double: 1e-9 dB is far below any meaningful level difference.
 constexpr double kTol = 1e-9;
@@ -89,5 +89,5 @@ TEST(Levels, OverallLevelIsThePowerSum) {
   EXPECT_NEAR(OverallLevelDb(p, kAccelRef), 10.0 * std::log10(1e-5 / 1e-12), kTol);
 }
 
-}  // namespace
+}  // namespace acoustics_levels_test
 }  // namespace nvh

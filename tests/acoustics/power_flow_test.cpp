@@ -16,13 +16,12 @@
 #include "acoustics/power_flow.h"
 #include "acoustics/welch.h"
 #include "acoustics/window.h"
+#include "core/constants.h"
 #include "core/error.h"
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace acoustics_power_flow_test {
 
 double Mean(std::span<const double> a, std::span<const double> b) {
   double s = 0.0;
@@ -327,5 +326,5 @@ TEST(PowerFlow, BadInputIsNamed) {
   }
 }
 
-}  // namespace
+}  // namespace acoustics_power_flow_test
 }  // namespace nvh

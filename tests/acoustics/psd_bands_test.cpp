@@ -10,7 +10,7 @@
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_psd_bands_test {
 
 TEST(PsdBands, ExactlyWhitePsdGivesLevelTimesBandwidth) {
   // A PSD estimate built by hand, constant: the band integral is a closed form.
@@ -64,5 +64,5 @@ TEST(PsdBands, BandsOutsideThePsdAreRejected) {
   }
 }
 
-}  // namespace
+}  // namespace acoustics_psd_bands_test
 }  // namespace nvh

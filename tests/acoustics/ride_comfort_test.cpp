@@ -13,7 +13,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_ride_comfort_test {
 
 // ---------------------------------------------------------------------------------------------
 // An independent magnitude evaluator. Parameters from ISO 2631-1:1997 Table A.2 (Wc, Wd, Wk) and
@@ -463,5 +463,5 @@ TEST(RideComfort, MeanComfortFromWeightedPsds) {
   EXPECT_NEAR(n / expected, 1.0, 1e-5);
 }
 
-}  // namespace
+}  // namespace acoustics_ride_comfort_test
 }  // namespace nvh

@@ -9,7 +9,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_spectrum_csv_test {
 
 const std::string kData = std::string(NVH_TEST_DATA_DIR) + "/acoustics/";
 
@@ -95,5 +95,5 @@ TEST(SpectrumCsv, NegativeValuesWhenAllowed) {
   EXPECT_EQ(Parse("1,-2\n", options).value[0], -2.0);
 }
 
-}  // namespace
+}  // namespace acoustics_spectrum_csv_test
 }  // namespace nvh

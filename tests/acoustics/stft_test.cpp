@@ -13,7 +13,7 @@
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_stft_test {
 
 TEST(Stft, ChirpPeakSitsOnTheInstantaneousFrequency) {
   // x = sin(2 pi (f0 t + beta t^2 / 2)): instantaneous frequency f0 + beta t.
@@ -92,5 +92,5 @@ TEST(Stft, BadInputThrowsInputError) {
   EXPECT_THROW(Stft(x, s), InputError);
 }
 
-}  // namespace
+}  // namespace acoustics_stft_test
 }  // namespace nvh

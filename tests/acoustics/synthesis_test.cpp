@@ -14,12 +14,12 @@
 
 #include "acoustics/welch.h"
 #include "acoustics/window.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_synthesis_test {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kEps = 2.220446049250313e-16;
 
 // A trapezoid 2-5-40-80 Hz of 1e-4 unit^2/Hz: its corners lie on the grid k df of any T that is
@@ -332,5 +332,5 @@ TEST(Synthesis, BadInputThrowsInputErrorNamingTheProblem) {
   EXPECT_THROW(AddLines(r, at_nyquist, "s"), InputError);
 }
 
-}  // namespace
+}  // namespace acoustics_synthesis_test
 }  // namespace nvh

@@ -18,7 +18,7 @@
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_transfer_test {
 
 constexpr double kA = 0.6, kB = 0.4, kFs = 1000.0;
 constexpr std::size_t kN = 1024;
@@ -106,5 +106,5 @@ TEST(Transfer, OutputNoiseLowersCoherenceBySnrOverOnePlusSnrAndLeavesH1Unbiased)
   EXPECT_NEAR(coherence_sum / bins, expected_sum / bins, 0.005);
 }
 
-}  // namespace
+}  // namespace acoustics_transfer_test
 }  // namespace nvh

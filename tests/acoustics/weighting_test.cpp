@@ -12,7 +12,7 @@
 #include "acoustics/levels.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_weighting_test {
 
 // IEC 61672-1 Annex E: f1 and f4 from fr = 1 kHz, fL = 10^1.5 Hz, fH = 10^3.9 Hz, D^2 = 1/2
 // (E.1-E.4); f2 and f3 from fA = 10^2.45 Hz (E.5-E.6).
@@ -114,5 +114,5 @@ TEST(Weighting, AppliedToNarrowbandAndBandPower) {
   EXPECT_NEAR(10.0 * std::log10(bp[1] / 2.0), IndependentDb(Weighting::kC, 10000.0), 1e-4);
 }
 
-}  // namespace
+}  // namespace acoustics_weighting_test
 }  // namespace nvh

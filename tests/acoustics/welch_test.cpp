@@ -20,7 +20,7 @@
 #include "signal_test_util.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_welch_test {
 
 // Normalised variance of a Welch bin, Var(P) / E[P]^2 = 1 / K_eff, from the window itself.
 double WelchVarianceRatio(const SegmentSettings& s, std::size_t k, std::size_t hop) {
@@ -210,5 +210,5 @@ TEST(Welch, BadInputThrowsInputErrorSayingWhatWasExpected) {
                    "differ in length");
 }
 
-}  // namespace
+}  // namespace acoustics_welch_test
 }  // namespace nvh

@@ -13,7 +13,7 @@
 #include "acoustics/window.h"
 
 namespace nvh {
-namespace {
+namespace acoustics_window_test {
 
 struct Published {
   WindowKind kind;
@@ -107,5 +107,5 @@ TEST(Window, HannAndRectangularScallopByTheirClosedFormLossHalfwayBetweenBins) {
   }
 }
 
-}  // namespace
+}  // namespace acoustics_window_test
 }  // namespace nvh

@@ -10,12 +10,11 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace analysis_coach_ride_test {
 
 // A run small enough for a unit test: fewer frequencies, a few sensitivity parameters.
 CoachRideSettings Settings() {
@@ -282,5 +281,5 @@ TEST(CoachModel, RejectsBadInput) {
       InputError);
 }
 
-}  // namespace
+}  // namespace analysis_coach_ride_test
 }  // namespace nvh

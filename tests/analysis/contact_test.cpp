@@ -11,12 +11,11 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace analysis_contact_test {
 
 ContactParameters Steel(double load, double wheel_radius, double rail_radius, double nu = 0.3) {
   ContactParameters p;
@@ -246,5 +245,5 @@ TEST(Contact, ContactReceptancesMatchHandFormulas) {
   EXPECT_THROW(LateralCreepDamping(h, p), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_contact_test
 }  // namespace nvh

@@ -19,7 +19,7 @@
 #include "solve/modes.h"
 
 namespace nvh {
-namespace {
+namespace analysis_fe_phasing_test {
 
 namespace fs = std::filesystem;
 const fs::path kScenario = fs::path(NVH_TEST_DATA_DIR) / "app" / "fe_phasing_coarse.toml";
@@ -321,5 +321,5 @@ TEST(FePhasing, PickRuleUsesTheMeanDeltaInsideTheEdges) {
   EXPECT_THROW(PickPhasingFrequencies(sw, {}, 60.0, "test"), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_fe_phasing_test
 }  // namespace nvh

@@ -16,7 +16,7 @@
 #include "solve/frequency_response.h"
 
 namespace nvh {
-namespace {
+namespace analysis_frequency_grid_test {
 
 // Steel's loss factor at a mode between two 1 Hz lines: the 532 Hz case.
 constexpr double kFn = 532.5, kEta = 0.001;
@@ -155,5 +155,5 @@ TEST(FrequencyGrid, BandIntegralOnTheRefinedGridEqualsTheClosedForm) {
   EXPECT_LT(BandPowersFromPsd(u, hu, bands)[0] / exact, 0.9);
 }
 
-}  // namespace
+}  // namespace analysis_frequency_grid_test
 }  // namespace nvh

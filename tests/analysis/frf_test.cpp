@@ -16,7 +16,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_frf_test {
 
 FrfSettings TipSettings() {
   FrfSettings s;
@@ -101,5 +101,5 @@ TEST(Frf, UnknownPointNamesIt) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_frf_test
 }  // namespace nvh

@@ -12,7 +12,7 @@
 #include "model/model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace analysis_mode_convergence_test {
 
 // One level with modes of the given frequencies and shapes (translations at two base nodes).
 LevelModes Level(int level, std::vector<double> f, std::vector<std::vector<double>> shapes) {
@@ -124,5 +124,5 @@ TEST(ModeConvergence, SimplySupportedPlateExtrapolatesTowardsKirchhoff) {
   EXPECT_LT(m.estimated_error, 2.0 * finest_error);
 }
 
-}  // namespace
+}  // namespace analysis_mode_convergence_test
 }  // namespace nvh

@@ -9,7 +9,7 @@
 #include "analysis/fe_plate_support.h"
 
 namespace nvh {
-namespace {
+namespace analysis_mode_source_test {
 
 ModalOptions UpTo(double max_hz, double reference_hz = 0) {
   ModalOptions o;
@@ -88,5 +88,5 @@ TEST_F(SharedModesTest, AModelNobodyAnnouncedIsSolvedEachTime) {
   EXPECT_EQ(shared.solves(), 2);
 }
 
-}  // namespace
+}  // namespace analysis_mode_source_test
 }  // namespace nvh

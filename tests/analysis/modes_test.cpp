@@ -15,7 +15,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_modes_test {
 
 ModesSettings FreeSettings() {
   ModesSettings s;
@@ -91,11 +91,11 @@ TEST(Modes, MoreRigidModesThanExpectedNamesTheAnalysis) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_modes_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace analysis_modes_test {
 
 TEST(Modes, DampedModesOfUniformMaterialLossAreTheClosedForm) {
   // One loss factor eta = 0.01 on every element: H = eta K, damping proportional to stiffness,
@@ -123,5 +123,5 @@ TEST(Modes, DampedModesOfUniformMaterialLossAreTheClosedForm) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_modes_test
 }  // namespace nvh

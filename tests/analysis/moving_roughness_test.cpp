@@ -11,13 +11,13 @@
 #include <numbers>
 #include <vector>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_moving_roughness_test {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // A plausible wheel receptance matrix for N wheels: per wheel vertical/lateral point terms,
 // a vertical-lateral cross term and a wheel-to-wheel term (symmetric, reciprocity).
@@ -125,5 +125,5 @@ TEST(RollingForces, MatrixAssembly) {
   EXPECT_THROW(ContactForcesPerUnitRoughness(z, z, z), SolveError);
 }
 
-}  // namespace
+}  // namespace analysis_moving_roughness_test
 }  // namespace nvh

@@ -10,7 +10,7 @@
 #include "model/multisine_function.h"
 
 namespace nvh {
-namespace {
+namespace analysis_multisine_record_test {
 
 TEST(MultisineFunction, AgreesWithTheSynthesizedRecordAtItsSamples) {
   const PsdSynthesisSettings s{
@@ -37,5 +37,5 @@ TEST(MultisineFunction, AgreesWithTheSynthesizedRecordAtItsSamples) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_multisine_record_test
 }  // namespace nvh

@@ -25,7 +25,7 @@
 #include "solve/lumped_modes.h"
 
 namespace nvh {
-namespace {
+namespace analysis_phasing_test {
 
 constexpr std::array<double, 11> kTable2Hz{11.1,  21.1,  82.2,  82.2,  129.9, 160.5,
                                            200.5, 376.0, 381.3, 515.6, 516.2};
@@ -460,5 +460,5 @@ TEST(Phasing, Seed002ScenarioMatchesPaperTable2) {
   EXPECT_NEAR(r.measured->envelope.largest_delta_frequency_hz, 150.0, 1e-9);
 }
 
-}  // namespace
+}  // namespace analysis_phasing_test
 }  // namespace nvh

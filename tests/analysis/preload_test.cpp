@@ -13,7 +13,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_preload_test {
 
 // Minimal CSV reader for the test data: '#' comments, one header row, numeric columns.
 std::vector<std::vector<double>> ReadColumns(const std::string& name, size_t columns) {
@@ -157,5 +157,5 @@ TEST(PreloadBadInput, NonMonotonicTablesNameTheEntry) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_preload_test
 }  // namespace nvh

@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "analysis/quarter_vehicle.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_quarter_vehicle_test {
 
-constexpr double kPi = std::numbers::pi;
 using cd = std::complex<double>;
 
 // Table 1 assembled as docs/quarter_vehicle.md argues (and scenarios/quarter_vehicle.toml).
@@ -368,5 +368,5 @@ TEST(QuarterVehicle, BadInputNamesTheAnalysis) {
   EXPECT_THROW(RunQuarterVehicle(s), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_quarter_vehicle_test
 }  // namespace nvh

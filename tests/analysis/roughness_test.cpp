@@ -13,7 +13,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_roughness_test {
 
 double Lg(double x) {
   return std::log10(x);
@@ -138,5 +138,5 @@ TEST(Roughness, ExtrapolationBeyondTheTable) {
   EXPECT_NEAR(RoughnessLogDensity(iso, 0.42) / end, 1.0, 1e-12);
 }
 
-}  // namespace
+}  // namespace analysis_roughness_test
 }  // namespace nvh

@@ -28,7 +28,7 @@
 #include "model/model_builder.h"
 
 namespace nvh {
-namespace {
+namespace analysis_structure_borne_noise_test {
 
 using cd = std::complex<double>;
 constexpr double kM = 500.0;               // kg, wheel mass
@@ -227,5 +227,5 @@ TEST(StructureBorneNoise, TransferFunctionNotCoveringTheRangeIsAnError) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_structure_borne_noise_test
 }  // namespace nvh

@@ -11,7 +11,7 @@
 #include <cmath>
 
 namespace nvh {
-namespace {
+namespace analysis_suspension_element_analysis_test {
 
 SuspensionElementSettings Metro() {
   SuspensionElementSettings s;
@@ -62,5 +62,5 @@ TEST(SuspensionElementAnalysis, PreloadTakesTheInterpolatedTarget) {
   EXPECT_NEAR(Static(r.wave.vertical), 1.5e6, 1e-6 * 1.5e6);
 }
 
-}  // namespace
+}  // namespace analysis_suspension_element_analysis_test
 }  // namespace nvh

@@ -12,13 +12,13 @@
 #include <numbers>
 #include <vector>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_suspension_element_test {
 
 using Complex = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 double Omega(double f) {
   return 2.0 * kPi * f;
@@ -477,5 +477,5 @@ TEST(SuspensionElementBadInput, SpecAndFrequencies) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_suspension_element_test
 }  // namespace nvh

@@ -14,7 +14,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_suspension_element_time_test {
 
 using Complex = std::complex<double>;
 
@@ -132,5 +132,5 @@ TEST(SuspensionElementTime, BadBandIsAnInputError) {
   EXPECT_THROW(BuildElementTimeModel(e, Band(200, 20)), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_suspension_element_time_test
 }  // namespace nvh

@@ -15,7 +15,7 @@
 #include "model/maxwell_fit.h"
 
 namespace nvh {
-namespace {
+namespace analysis_suspension_maxwell_fit_test {
 
 using Complex = std::complex<double>;
 
@@ -89,5 +89,5 @@ TEST(SuspensionMaxwellFit, InternalResonancesAreBeyondAPassiveRelaxationModel) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_suspension_maxwell_fit_test
 }  // namespace nvh

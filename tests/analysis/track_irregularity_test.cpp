@@ -11,7 +11,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace analysis_track_irregularity_test {
 
 // The integral of C x^-N from a to b.
 double PowerIntegral(double c, double n, double a, double b) {
@@ -77,5 +77,5 @@ TEST(TrackIrregularity, BadLawsNameTheInput) {
   }
 }
 
-}  // namespace
+}  // namespace analysis_track_irregularity_test
 }  // namespace nvh

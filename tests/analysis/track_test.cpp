@@ -13,12 +13,11 @@
 #include <vector>
 
 #include "analysis/structure_borne_noise.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace analysis_track_test {
 
 double Db(std::complex<double> a, std::complex<double> b) {
   return 20.0 * std::log10(std::abs(a) / std::abs(b));
@@ -282,5 +281,5 @@ TEST(Track, CrossReceptanceAndTiming) {
   EXPECT_LT(s, 120.0);
 }
 
-}  // namespace
+}  // namespace analysis_track_test
 }  // namespace nvh

@@ -9,12 +9,11 @@
 #include <numbers>
 
 #include "analysis/traction_rod_support.h"
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace analysis_traction_rod_test {
 
 TractionRodSettings Rod() {
   TractionRodSettings s;
@@ -121,5 +120,5 @@ TEST(TractionRod, RejectsBadRods) {
   EXPECT_THROW(j.DeflectionUnder(0, 1e6, "test"), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_traction_rod_test
 }  // namespace nvh

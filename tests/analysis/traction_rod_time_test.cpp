@@ -11,12 +11,12 @@
 #include <numbers>
 
 #include "analysis/traction_rod_support.h"
+#include "core/constants.h"
 
 namespace nvh {
-namespace {
+namespace analysis_traction_rod_time_test {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // The shipped scenario's rod and vehicle (scenarios/traction_rod.toml), linear (a3 = 0), with a
 // quiet track: the excitation is one sleeper-passing line.
@@ -153,5 +153,5 @@ TEST(TractionRodTime, ConstantLoadSettlesToTheStaticSplit) {
   EXPECT_NEAR(r.body_force[0].back(), expected, 0.005 * std::abs(expected));
 }
 
-}  // namespace
+}  // namespace analysis_traction_rod_time_test
 }  // namespace nvh

@@ -12,16 +12,16 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "solve/lumped_modes.h"
 #include "solve/test_lumped_models.h"
 
 namespace nvh {
-namespace {
+namespace analysis_transient_test {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // base (enforced) --k, c, eta-- x (mass m); excitations "road" (base motion) and "push" (force
 // on x). f_n = sqrt(k/m) / 2 pi = 10.07 Hz.
@@ -242,7 +242,7 @@ struct HystereticCase {
   TransientSettings Settings(double end) const {
     TransientInput in = Input("road", InputShape::kSine, y);
     in.frequency_hz = f;
-    TransientSettings s = nvh::Settings(1.0 / f / 400, end, {in});
+    TransientSettings s = analysis_transient_test::Settings(1.0 / f / 400, end, {in});
     s.output_dofs = {"x"};
     return s;
   }
@@ -372,11 +372,11 @@ TEST(Transient, BadSettingsNameTheirKey) {
   EXPECT_EQ(where_of(s, TwoDof()), "test:model");
 }
 
-}  // namespace
+}  // namespace analysis_transient_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace analysis_transient_test {
 
 TEST(Transient, SpectrogramOfASteadySineSitsOnItsLineWithItsPower) {
   // A 1 mm sine at 30 Hz under the damped SDOF (f_n 10 Hz, zeta 0.15: the start transient is
@@ -419,5 +419,5 @@ TEST(Transient, SpectrogramOfASteadySineSitsOnItsLineWithItsPower) {
   EXPECT_THROW(RunOn(s, Sdof(c, 0.0)), InputError);
 }
 
-}  // namespace
+}  // namespace analysis_transient_test
 }  // namespace nvh

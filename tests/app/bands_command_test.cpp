@@ -6,7 +6,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_bands_command_test {
 
 TEST(BandsCommand, FlagsParseAndNameTheFlagOnError) {
   BandTableFlags flags;
@@ -55,5 +55,5 @@ TEST(BandsCommand, FlagsParseAndNameTheFlagOnError) {
   EXPECT_EQ(where_of(bad), "--ref");
 }
 
-}  // namespace
+}  // namespace app_bands_command_test
 }  // namespace nvh

@@ -8,7 +8,7 @@
 #include "report/compare_test_support.h"
 
 namespace nvh {
-namespace {
+namespace app_compare_command_test {
 
 namespace fs = std::filesystem;
 
@@ -110,5 +110,5 @@ TEST_F(CompareCommandTest, PixelAndRatioLimitsExcludeEachOther) {
   EXPECT_THROW(app.parse(static_cast<int>(argv.size()), argv.data()), CLI::ParseError);
 }
 
-}  // namespace
+}  // namespace app_compare_command_test
 }  // namespace nvh

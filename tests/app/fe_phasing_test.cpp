@@ -15,7 +15,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_fe_phasing_test {
 
 namespace fs = std::filesystem;
 const fs::path kScenario = fs::path(NVH_TEST_DATA_DIR) / "app" / "fe_phasing_coarse.toml";
@@ -120,5 +120,5 @@ TEST(FePhasing, ScenarioErrorsNameTheKey) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace app_fe_phasing_test
 }  // namespace nvh

@@ -24,7 +24,7 @@
 #include "model/lumped_model.h"
 
 namespace nvh {
-namespace {
+namespace app_phasing_test {
 
 namespace fs = std::filesystem;
 const fs::path kData = fs::path(NVH_TEST_DATA_DIR) / "app";
@@ -182,5 +182,5 @@ TEST(PhasingAnalysis, InvertedFrequencyRangeNamesKey) {
   EXPECT_NE(e.find("phasing_bad_analysis.toml:34:analysis[2].f_max_hz"), std::string::npos) << e;
 }
 
-}  // namespace
+}  // namespace app_phasing_test
 }  // namespace nvh

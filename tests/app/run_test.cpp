@@ -10,7 +10,7 @@
 #include "report/figures.h"
 
 namespace nvh {
-namespace {
+namespace app_run_test {
 
 namespace fs = std::filesystem;
 const fs::path kData = fs::path(NVH_TEST_DATA_DIR) / "app";
@@ -98,11 +98,11 @@ TEST_F(RunTest, SameInputsGiveSameBytes) {
   EXPECT_EQ(a, b);
 }
 
-}  // namespace
+}  // namespace app_run_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace app_run_test {
 
 // The folded plate has 4 triangles, far too coarse for accurate frequencies; the test checks
 // invariants that hold on any mesh: the bare shells ("shells" model) are a free body with
@@ -123,14 +123,14 @@ TEST_F(RunTest, FrfUnknownPointNamesIt) {
   EXPECT_NE(o.entry.error.find("no named point 'nowhere'"), std::string::npos) << o.entry.error;
 }
 
-}  // namespace
+}  // namespace app_run_test
 }  // namespace nvh
 
 #include "app/scenario/fe_model_keys.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_run_test {
 
 TEST(StiffnessTable, ThreeColumnTableEqualsConstantSpring) {
   // k_constant.csv tabulates 2e5 (1 + 0.05 i) N/m: the same law as ConstantStiffness.
@@ -175,5 +175,5 @@ TEST_F(RunTest, ModesConvergenceStudyReachesTheReport) {
   EXPECT_NE(html.find("Mesh convergence of &apos;free&apos;"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace app_run_test
 }  // namespace nvh

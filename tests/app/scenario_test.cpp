@@ -4,7 +4,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_scenario_test {
 
 const std::filesystem::path kData = std::filesystem::path(NVH_TEST_DATA_DIR) / "app";
 
@@ -58,22 +58,22 @@ TEST(Scenario, MissingFileIsInputError) {
   ExpectError("nope.toml", {"nope.toml", "not found"});
 }
 
-}  // namespace
+}  // namespace app_scenario_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace app_scenario_test {
 
 TEST(Scenario, SuspensionPreloadOutsideTableNamesKeyAndRange) {
   ExpectError("preload_outside.toml",
               {"preload_outside.toml:6:analysis[0].preload_table", "50000", "[10000, 20000]"});
 }
 
-}  // namespace
+}  // namespace app_scenario_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace app_scenario_test {
 
 TEST(Scenario, SpringAxesNeedBothVectorsAndRigidLinksAChoice) {
   // axis_x without axis_xy: the error names the missing key of that spring's table.
@@ -84,11 +84,11 @@ TEST(Scenario, SpringAxesNeedBothVectorsAndRigidLinksAChoice) {
   EXPECT_FALSE(sc.meshes[0].model.springs[0].axis_x.has_value());
 }
 
-}  // namespace
+}  // namespace app_scenario_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace app_scenario_test {
 
 TEST(Scenario, QuarterVehicleStagesAreSummedAndEachElementChecked) {
   ExpectError(
@@ -96,5 +96,5 @@ TEST(Scenario, QuarterVehicleStagesAreSummedAndEachElementChecked) {
       {"quarter_vehicle_bad_damper.toml:10:analysis[0].primary_dampers", "element 1", "> 0 N s/m"});
 }
 
-}  // namespace
+}  // namespace app_scenario_test
 }  // namespace nvh

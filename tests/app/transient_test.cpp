@@ -20,7 +20,7 @@
 #include "report/figures.h"
 
 namespace nvh {
-namespace {
+namespace app_transient_test {
 
 namespace fs = std::filesystem;
 const fs::path kData = fs::path(NVH_TEST_DATA_DIR) / "app";
@@ -138,5 +138,5 @@ TEST(TransientRun, ReportSectionTablesAndFigures) {
     EXPECT_TRUE(fs::exists(out / "transient_sdof" / "figures" / fig)) << fig;
 }
 
-}  // namespace
+}  // namespace app_transient_test
 }  // namespace nvh

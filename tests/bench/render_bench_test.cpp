@@ -7,7 +7,7 @@
 #include "render/test_meshes.h"
 
 namespace nvh::bench {
-namespace {
+namespace bench_render_bench_test {
 
 TEST(RenderBenchmark, RunsAndReportsEveryNumber) {
   // Not a timing test: only that the benchmark runs end to end and fills every field.
@@ -25,5 +25,5 @@ TEST(RenderBenchmark, RunsAndReportsEveryNumber) {
   EXPECT_GT(b.stills_bytes, 100u);
 }
 
-}  // namespace
+}  // namespace bench_render_bench_test
 }  // namespace nvh::bench

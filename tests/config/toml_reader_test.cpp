@@ -14,7 +14,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace config_toml_reader_test {
 
 namespace fs = std::filesystem;
 
@@ -78,5 +78,5 @@ TEST(NumberTable, SkipsHeaderAndCommentsAndNamesTheBadLine) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace config_toml_reader_test
 }  // namespace nvh

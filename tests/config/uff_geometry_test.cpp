@@ -13,7 +13,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace config_uff_geometry_test {
 
 using test::ErrorOf;
 
@@ -112,5 +112,5 @@ TEST(UffGeometry, MalformedRecords) {
   EXPECT_NE(e2.find("n:4: dataset 2411 record 2 (coordinates of node 1)"), std::string::npos) << e2;
 }
 
-}  // namespace
+}  // namespace config_uff_geometry_test
 }  // namespace nvh

@@ -19,7 +19,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace config_uff_test {
 
 using test::ErrorOf;
 
@@ -446,5 +446,5 @@ TEST(UffMalformed, EveryTruncationAndCorruptionIsAnInputError) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace config_uff_test
 }  // namespace nvh

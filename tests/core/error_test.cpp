@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace nvh {
-namespace {
+namespace core_error_test {
 
 TEST(InputError, MessageNamesWhereAndWhat) {
   const InputError e("scenarios/a.toml:3:title", "expected a string");
@@ -16,5 +16,5 @@ TEST(CheckMacro, AbortsOnBrokenInvariant) {
   EXPECT_DEATH(NVH_CHECK(1 + 1 == 3, "arithmetic"), "internal check failed");
 }
 
-}  // namespace
+}  // namespace core_error_test
 }  // namespace nvh

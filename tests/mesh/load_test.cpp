@@ -5,7 +5,7 @@
 #include "mesh/points.h"
 
 namespace nvh {
-namespace {
+namespace mesh_load_test {
 
 const std::filesystem::path kData = std::filesystem::path(NVH_TEST_DATA_DIR) / "mesh";
 
@@ -97,5 +97,5 @@ TEST(MeshWeld, DropsDegenerateTriangles) {
   EXPECT_EQ(s.degenerate_dropped, 1u);
 }
 
-}  // namespace
+}  // namespace mesh_load_test
 }  // namespace nvh

@@ -6,7 +6,7 @@
 #include "mesh/refine.h"
 
 namespace nvh {
-namespace {
+namespace mesh_refine_test {
 
 // Two parts meeting at the edge x = 0..1, y = 0 (a 90-degree fold), one node set.
 Mesh Fold() {
@@ -60,5 +60,5 @@ TEST(RefineMesh, SameInputSameNumberingAndBadLevelsNamed) {
   }
 }
 
-}  // namespace
+}  // namespace mesh_refine_test
 }  // namespace nvh

@@ -6,7 +6,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace mesh_tube_test {
 
 TEST(TubeMesh, RingsSitAtTheRadiusAroundTheirPoints) {
   const std::vector<TubeLine> lines = {{"a", {{0, 0, 0}, {1, 0, 0}, {2, 0.5, 0}}, 0.1},
@@ -37,5 +37,5 @@ TEST(TubeMesh, RejectsDegenerateLines) {
   EXPECT_THROW(MakeTubeMesh({{"a", {{0, 0, 0}, {1, 0, 0}}, 0}}), InputError);
 }
 
-}  // namespace
+}  // namespace mesh_tube_test
 }  // namespace nvh

@@ -10,7 +10,7 @@
 #include "model/constraints.h"
 
 namespace nvh {
-namespace {
+namespace model_beam_test {
 
 BeamSection Section() {
   BeamSection s;
@@ -74,11 +74,11 @@ TEST(Constraints, RigidLinkAndFixedMaster) {
   EXPECT_DOUBLE_EQ(b.transform.coeff(11, 0), 1.0);
 }
 
-}  // namespace
+}  // namespace model_beam_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace model_beam_test {
 
 // The Euler-Bernoulli element along x against the textbook closed form: bending stiffness
 // EI/L^3 [12, 6L, 4L^2, ...], consistent mass rho A L / 420 [156, 22L, 4L^2, 54, 13L, -3L^2]
@@ -137,5 +137,5 @@ TEST(EulerBeam, RejectsZeroLength) {
   EXPECT_THROW(EulerBeamAlongX(0, Section(), "test"), InputError);
 }
 
-}  // namespace
+}  // namespace model_beam_test
 }  // namespace nvh

@@ -12,7 +12,7 @@
 #include "model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace model_box_beam_test {
 
 const Material kSteel{210e9, 0.3, 7850, 0.0};
 constexpr double kLength = 2.0, kWidth = 0.1, kHeight = 0.2, kWall = 0.005;
@@ -65,5 +65,5 @@ TEST(BoxBeam, CantileverBendingMatchesBeamTheory) {
   EXPECT_LT(errors[2], 0.01);
 }
 
-}  // namespace
+}  // namespace model_box_beam_test
 }  // namespace nvh

@@ -7,12 +7,11 @@
 #include <numbers>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace model_equivalent_viscous_test {
 
 TEST(EquivalentViscous, MatchesTheHystereticLawAtTheReferenceFrequency) {
   const double k = 1.0e6, eta = 0.12, f_ref = 150.0;
@@ -58,5 +57,5 @@ TEST(EquivalentViscous, RejectsNonpositiveStiffnessAndReference) {
   EXPECT_THROW(SpringDashpotElement({1e6, -1.0}, "x"), InputError);
 }
 
-}  // namespace
+}  // namespace model_equivalent_viscous_test
 }  // namespace nvh

@@ -10,7 +10,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace model_force_law_test {
 
 // Central difference (F(x + h) - F(x - h)) / 2h: truncation h^2 F'''/6, round-off eps |F| / h.
 double CentralDifference(const ForceLaw& law, double x, double h) {
@@ -129,5 +129,5 @@ TEST(ForceLaw, ElasticDashpotAddsViscousForce) {
   EXPECT_EQ(copy->Evaluate(0.02, -0.5, 1e-3).force, f.force);
 }
 
-}  // namespace
+}  // namespace model_force_law_test
 }  // namespace nvh

@@ -12,7 +12,7 @@
 #include "model/lumped_model.h"
 
 namespace nvh {
-namespace {
+namespace model_lumped_data_file_test {
 
 SpringEnd ReadEnd(const toml::table& t) {
   SpringEnd e;
@@ -75,5 +75,5 @@ TEST(LumpedDataFile, PrintedTable1FileEqualsBuilder) {
   ExpectSameModel("seed002_half_vehicle_table1_printed.toml", Seed002PrintedTable1());
 }
 
-}  // namespace
+}  // namespace model_lumped_data_file_test
 }  // namespace nvh

@@ -8,7 +8,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace model_lumped_model_test {
 
 TEST(LumpedModel, Seed002StiffnessMatchesEquations2aTo2k) {
   HalfVehicleParameters p;  // distinct values so that a mixed-up spring shows
@@ -124,5 +124,5 @@ TEST(LumpedModel, EnforcedDofNeedsNoMass) {
   EXPECT_EQ(a.dof_names[static_cast<size_t>(a.free[0])], "b");
 }
 
-}  // namespace
+}  // namespace model_lumped_model_test
 }  // namespace nvh

@@ -5,7 +5,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace model_material_test {
 
 Mesh TwoPartMesh() {
   Mesh mesh;
@@ -55,5 +55,5 @@ TEST(Material, RejectsBadPoissonRatio) {
   EXPECT_THROW(ValidateMaterial(bad, "x"), InputError);
 }
 
-}  // namespace
+}  // namespace model_material_test
 }  // namespace nvh

@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/tabulated_stiffness.h"
 
 namespace nvh {
-namespace {
+namespace model_maxwell_fit_test {
 
 using Complex = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 MaxwellFitSettings Band(double lo, double hi, double per_decade = 2.0) {
   MaxwellFitSettings s;
@@ -253,5 +253,5 @@ TEST(MaxwellFit, RejectsBadBandsAndTargets) {
                       [](double f) { return f > 50.0 ? Complex(0.0, 0.0) : Complex(1e6, 0.0); });
 }
 
-}  // namespace
+}  // namespace model_maxwell_fit_test
 }  // namespace nvh

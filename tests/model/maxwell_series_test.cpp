@@ -13,14 +13,14 @@
 #include <numbers>
 #include <string>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/maxwell_fit.h"
 
 namespace nvh {
-namespace {
+namespace model_maxwell_series_test {
 
 using Complex = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // k_0 = 1 MN/m and three branches; the last is much faster than the 1e-4 s steps used below
 // (tau = 1e-6 s), to show the rule stays exact and free of oscillation for stiff branches.
@@ -225,5 +225,5 @@ TEST(MaxwellSeriesElement, RejectsNegativeStiffnessAndBadTimes) {
   ExpectInputError({0.0, {{0.0, 0.01}}}, "must be > 0");
 }
 
-}  // namespace
+}  // namespace model_maxwell_series_test
 }  // namespace nvh

@@ -14,7 +14,7 @@
 #include "model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace model_membrane_beam_test {
 
 const Material kSteel{210e9, 0.3, 7850, 0.0};
 
@@ -137,5 +137,5 @@ TEST(Beam, ThickSimplySupportedShowsTimoshenkoCorrection) {
   }
 }
 
-}  // namespace
+}  // namespace model_membrane_beam_test
 }  // namespace nvh

@@ -14,7 +14,7 @@
 #include "model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace model_model_builder_test {
 
 const Material kSteel{210e9, 0.3, 7850, 0.002};
 
@@ -353,5 +353,5 @@ TEST(ModelBuilder, AssemblyIsDeterministicAndSymmetric) {
             1e-15 * a.stiffness.norm());
 }
 
-}  // namespace
+}  // namespace model_model_builder_test
 }  // namespace nvh

@@ -8,12 +8,11 @@
 #include <numbers>
 #include <vector>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace model_multisine_function_test {
 
 const std::vector<MultisineLine> kLines{{3.0, 0.02, 0.4}, {17.5, 0.005, 2.0}, {0.0, 0.001, 0.0}};
 
@@ -85,5 +84,5 @@ TEST(MultisineFunction, BadInputThrowsInputError) {
   EXPECT_THROW(MultisineFunction(kLines, 0.0, -1.0, "x"), InputError);
 }
 
-}  // namespace
+}  // namespace model_multisine_function_test
 }  // namespace nvh

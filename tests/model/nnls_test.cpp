@@ -8,7 +8,7 @@
 #include <vector>
 
 namespace nvh {
-namespace {
+namespace model_nnls_test {
 
 TEST(Nnls, IdentityProjectsOntoTheOrthant) {
   const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(3, 3);
@@ -65,5 +65,5 @@ TEST(Nnls, MatchesBruteForceOverPassiveSets) {
   }
 }
 
-}  // namespace
+}  // namespace model_nnls_test
 }  // namespace nvh

@@ -15,7 +15,7 @@
 #include "model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace model_plate_modes_test {
 
 const Material kSteel{210e9, 0.3, 7850, 0.0};
 constexpr double kThickness = 0.01;
@@ -248,5 +248,5 @@ TEST(PlateModes, DkmtThinPlateDoesNotLock) {
   EXPECT_LT(MaxRelativeError(got, want), 0.015);
 }
 
-}  // namespace
+}  // namespace model_plate_modes_test
 }  // namespace nvh

@@ -16,7 +16,7 @@
 #include "model_test_support.h"
 
 namespace nvh {
-namespace {
+namespace model_plate_static_test {
 
 const Material kSteel{210e9, 0.3, 7850, 0.0};
 
@@ -96,5 +96,5 @@ TEST(PlateStatic, DkmtThinSimplySupportedCentreDeflection) {
   ExpectDkmtCentreDeflectionConverges(0.002, false);
 }
 
-}  // namespace
+}  // namespace model_plate_static_test
 }  // namespace nvh

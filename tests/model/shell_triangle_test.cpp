@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 namespace nvh {
-namespace {
+namespace model_shell_triangle_test {
 
 const ShellSection kSection{210e9, 0.3, 7850, 0.01, 0.1};
 
@@ -239,11 +239,11 @@ TEST(ShellTriangle, LumpedMassSumsToPlateMass) {
   EXPECT_NEAR(e.area, TriangleArea(nodes), 1e-12);
 }
 
-}  // namespace
+}  // namespace model_shell_triangle_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace model_shell_triangle_test {
 
 // The discrete Kirchhoff-Mindlin triangle (DKMT, BendingKind::kDkmt). A thin section (kSection,
 // t = 0.01 m on triangles of about 1 m: phi_e ~ 1e-4) and a thick one (t = 0.4 m: phi_e 0.3-1.2,
@@ -362,5 +362,5 @@ TEST(ShellTriangle, DkmtTendsToMitc3WhenThick) {
   }
 }
 
-}  // namespace
+}  // namespace model_shell_triangle_test
 }  // namespace nvh

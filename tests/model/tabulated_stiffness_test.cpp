@@ -5,7 +5,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace model_tabulated_stiffness_test {
 
 TEST(TabulatedStiffness, InterpolatesLinearlyBetweenRows) {
   // Two rows: k goes from 1e6(1+0.1i) at 10 Hz to 3e6(1+0.2i) at 30 Hz; at 15 Hz a quarter of
@@ -29,5 +29,5 @@ TEST(TabulatedStiffness, HoldsEndValuesOutsideAndRejectsBadTables) {
   EXPECT_THROW(TabulatedStiffness("x", {10}, {{a, a, a}}), InputError);
 }
 
-}  // namespace
+}  // namespace model_tabulated_stiffness_test
 }  // namespace nvh

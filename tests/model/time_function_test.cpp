@@ -7,12 +7,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace model_time_function_test {
 
 // rate and acceleration against central differences of value and rate (h = 1e-6 s; truncation
 // h^2 y'''/6 and round-off eps |y| / h stay below 1e-6 of the derivatives' scale used here).
@@ -114,5 +113,5 @@ TEST(TimeFunction, BadInputNamesWhere) {
   EXPECT_THROW(SweepFunction(SweepKind::kLinear, 1.0, 1.0, 10.0, 0.0, 0.0, "x"), InputError);
 }
 
-}  // namespace
+}  // namespace model_time_function_test
 }  // namespace nvh

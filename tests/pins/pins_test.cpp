@@ -18,7 +18,7 @@
 #include "model/lumped_model.h"
 
 namespace nvh {
-namespace {
+namespace pins_pins_test {
 
 const ElementSpectrum& Spectrum(const SuspensionElementResult& r, Direction d, ElementModel m) {
   for (const ElementSpectrum& s : r.spectra)
@@ -104,5 +104,5 @@ TEST(PinTrack, PinnedPinnedFrequencies) {
   EXPECT_NEAR(PinnedPinnedFrequency(p, RailDirection::kLateral), 194.62, 0.01);
 }
 
-}  // namespace
+}  // namespace pins_pins_test
 }  // namespace nvh

@@ -6,7 +6,7 @@
 #include "render/text.h"
 
 namespace nvh {
-namespace {
+namespace render_canvas_test {
 
 Renderer& CanvasRenderer() {
   static Renderer renderer;
@@ -74,5 +74,5 @@ TEST(CanvasText, Utf8DecodingOfEngineeringSigns) {
   EXPECT_EQ(DecodeUtf8("\xc3"), std::u32string{0xFFFD});  // truncated sequence
 }
 
-}  // namespace
+}  // namespace render_canvas_test
 }  // namespace nvh

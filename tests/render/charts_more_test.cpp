@@ -4,15 +4,14 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "render/charts.h"
 #include "render/golden.h"
 #include "render/renderer.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
+namespace render_charts_more_test {
 
 Renderer& R() {
   static Renderer renderer;
@@ -230,13 +229,13 @@ TEST(ChartsMore, ReadableAtTwiceTheSize) {
   EXPECT_NEAR(b / a, 1.0, 0.4);
 }
 
-}  // namespace
+}  // namespace render_charts_more_test
 }  // namespace nvh
 
 #include "render/figure_data.h"
 
 namespace nvh {
-namespace {
+namespace render_charts_more_test {
 
 TEST(FigureData, HatchCsvHasMinMaxDeltaPerFrequency) {
   // Two cases 50 and 56 dB at 100 Hz: min 50, max 56, delta 6; a NaN-only row stays empty.
@@ -267,5 +266,5 @@ TEST(FigureData, OrbitAndSpectrogramCsv) {
   EXPECT_EQ(SpectrogramCsv(s), "speed_m_per_s,wavelength_m,level_db\n0.5,10,40\n0.5,20,41.25\n");
 }
 
-}  // namespace
+}  // namespace render_charts_more_test
 }  // namespace nvh

@@ -10,7 +10,7 @@
 #include "render/renderer.h"
 
 namespace nvh {
-namespace {
+namespace render_charts_test {
 
 Renderer& ChartRenderer() {
   static Renderer renderer;
@@ -124,5 +124,5 @@ TEST(Charts, InconsistentDataIsAnInputError) {
   EXPECT_THROW(ChartRenderer().RenderBarChart(bars, 400, 300), InputError);
 }
 
-}  // namespace
+}  // namespace render_charts_test
 }  // namespace nvh

@@ -9,7 +9,7 @@
 #include "render/test_meshes.h"
 
 namespace nvh {
-namespace {
+namespace render_mesh_geometry_test {
 
 TEST(FeatureEdges, CubeHasItsTwelveEdges) {
   // Geometry: a cube has 12 edges; the face diagonals join coplanar triangles and are not drawn.
@@ -69,5 +69,5 @@ TEST(MeshGeometry, ConstantScalarGetsAUsableRange) {
   EXPECT_EQ(g.triangles.size(), plate.triangles.size() * 3 * 7);
 }
 
-}  // namespace
+}  // namespace render_mesh_geometry_test
 }  // namespace nvh

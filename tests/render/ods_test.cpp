@@ -7,15 +7,15 @@
 #include <complex>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "render/golden.h"
 #include "render/renderer.h"
 #include "render/test_meshes.h"
 
 namespace nvh {
-namespace {
+namespace render_ods_test {
 
-constexpr double kPi = 3.14159265358979323846;
 using C = std::complex<double>;
 
 Renderer& OdsRenderer() {
@@ -222,5 +222,5 @@ TEST(MeshMarkers, DrawnWhereTheyAreInTopView) {
   EXPECT_THROW(OdsRenderer().RenderMeshView(bad, 320, 240), InputError);
 }
 
-}  // namespace
+}  // namespace render_ods_test
 }  // namespace nvh

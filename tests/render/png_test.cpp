@@ -9,7 +9,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace render_png_test {
 
 std::filesystem::path OutputDir() {
   const std::filesystem::path dir = std::filesystem::path(NVH_TEST_OUTPUT_DIR) / "png";
@@ -77,5 +77,5 @@ TEST(Png, EmptyImageIsRejected) {
   EXPECT_THROW(WritePng(Gradient(4, 4), OutputDir() / "no_such_dir" / "x.png"), InputError);
 }
 
-}  // namespace
+}  // namespace render_png_test
 }  // namespace nvh

@@ -16,7 +16,7 @@
 #include "render/test_meshes.h"
 
 namespace nvh {
-namespace {
+namespace render_renderer_test {
 
 // One renderer for the whole suite: the GL context and the programs are built once.
 Renderer& SharedRenderer() {
@@ -161,5 +161,5 @@ TEST(Shaders, ShippedShadersAllCompile) {
   }
 }
 
-}  // namespace
+}  // namespace render_renderer_test
 }  // namespace nvh

@@ -12,7 +12,7 @@
 #include "render/test_meshes.h"
 
 namespace nvh {
-namespace {
+namespace render_webp_test {
 
 // A dark square moving right by 2 px per frame on white: every frame differs from the one before
 // (WebPAnimEncoder merges identical consecutive frames into one longer frame).
@@ -116,5 +116,5 @@ TEST(WebpAnimation, OdsAt1280x720MeetsSizeBudget) {
   std::printf("[webp] 36 frames 1280x720, 4 views: %zu bytes\n", bytes.size());
 }
 
-}  // namespace
+}  // namespace render_webp_test
 }  // namespace nvh

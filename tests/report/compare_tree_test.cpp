@@ -13,7 +13,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace report_compare_tree_test {
 
 namespace fs = std::filesystem;
 using test::AntialiasedCurve;
@@ -312,5 +312,5 @@ TEST_F(CompareTreeTest, PageEscapesTextAndSummaryJsonCountsFiles) {
             CompareSummaryJson(Compare(o), base_.string(), cur_.string(), o));
 }
 
-}  // namespace
+}  // namespace report_compare_tree_test
 }  // namespace nvh

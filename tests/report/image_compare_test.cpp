@@ -10,7 +10,7 @@
 #include "report/compare_test_support.h"
 
 namespace nvh {
-namespace {
+namespace report_image_compare_test {
 
 // Test images (flat fills, supersampled anti-aliased curves) shared with the tree tests.
 using test::Filled;
@@ -134,5 +134,5 @@ TEST(Ssim, InvertedStructureScoresLow) {
   EXPECT_LT(StructuralSimilarity(a, b), 0.0);
 }
 
-}  // namespace
+}  // namespace report_image_compare_test
 }  // namespace nvh

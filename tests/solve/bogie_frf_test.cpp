@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/constants.h"
 #include "mesh/load.h"
 #include "model/model_builder.h"
 #include "solve/direct_response.h"
@@ -23,9 +24,8 @@
 #include "solve/reduced_model.h"
 
 namespace nvh {
-namespace {
+namespace solve_bogie_frf_test {
 
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 constexpr double kTopHz = 1000;
@@ -364,5 +364,5 @@ TEST(BogieFrfShippedMesh, ReducedDirectReciprocityAndStaticLimit) {
   ExpectSupportForcesBalance(*c);
 }
 
-}  // namespace
+}  // namespace solve_bogie_frf_test
 }  // namespace nvh

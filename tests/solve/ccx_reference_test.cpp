@@ -35,7 +35,7 @@
 #include "solve/modes.h"
 
 namespace nvh {
-namespace {
+namespace solve_ccx_reference_test {
 
 constexpr int kRigid = 6;
 constexpr int kElastic = 30;
@@ -216,5 +216,5 @@ TEST(CcxReference, RearSubframeShippedMesh) {
       std::string(NVH_TEST_DATA_DIR) + "/solve/ccx/rear_subframe_s6_reference.csv", {});
 }
 
-}  // namespace
+}  // namespace solve_ccx_reference_test
 }  // namespace nvh

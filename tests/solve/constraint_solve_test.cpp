@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "mesh/mesh.h"
 #include "model/model_builder.h"
@@ -25,9 +26,8 @@
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
+namespace solve_constraint_solve_test {
 
-constexpr double kTwoPi = 6.283185307179586;
 using cd = std::complex<double>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Mat6c = Eigen::Matrix<cd, 6, 6>;
@@ -302,5 +302,5 @@ TEST(ConstraintSolveSparse, LanczosWithAnExactSpiderMatchesTheDenseSecondMethod)
   for (int j = 6; j < 14; ++j) EXPECT_NEAR(modes.eigenvalues[j] / reference[j], 1.0, 1e-8) << j;
 }
 
-}  // namespace
+}  // namespace solve_constraint_solve_test
 }  // namespace nvh

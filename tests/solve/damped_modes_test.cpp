@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/stiffness_law.h"
 #include "solve/damped_modes.h"
@@ -14,10 +15,9 @@
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
+namespace solve_damped_modes_test {
 
 using cd = std::complex<double>;
-constexpr double kTwoPi = 6.283185307179586;
 
 void AddDashpot(StructuralSystem& s, int a, int b, double c) {
   std::vector<Eigen::Triplet<double>> t = {{a, a, c}};
@@ -167,5 +167,5 @@ TEST(ProjectedDampedModes, NoElasticModesIsASolveError) {
   EXPECT_THROW(SolveProjectedDampedModes(chain, ComputeModes(chain, o)), SolveError);
 }
 
-}  // namespace
+}  // namespace solve_damped_modes_test
 }  // namespace nvh

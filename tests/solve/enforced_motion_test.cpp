@@ -5,15 +5,15 @@
 
 #include <cmath>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/enforced_motion.h"
 #include "solve/frequency_response.h"
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
+namespace solve_enforced_motion_test {
 
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 // Base (DOF 0, prescribed) -k1- m1 (DOF 1) -k2- m2 (DOF 2), hysteretic loss factors.
@@ -207,5 +207,5 @@ TEST(EnforcedMotion, BadInputsAreInputErrors) {
   EXPECT_THROW(d.Solve(10, Eigen::MatrixXcd::Ones(1, 1), {7}), InputError);
 }
 
-}  // namespace
+}  // namespace solve_enforced_motion_test
 }  // namespace nvh

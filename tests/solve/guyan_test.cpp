@@ -14,12 +14,11 @@
 
 #include <Eigen/Dense>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace solve_guyan_test {
 
 double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / b.norm();
@@ -379,5 +378,5 @@ TEST(Guyan, RejectsSlavesThatAreNotRestrainedByTheMasters) {
   EXPECT_NE(deriv.find("slave DOF 1 is not restrained"), std::string::npos) << deriv;
 }
 
-}  // namespace
+}  // namespace solve_guyan_test
 }  // namespace nvh

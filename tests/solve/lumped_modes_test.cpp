@@ -9,13 +9,13 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace solve_lumped_modes_test {
 
 using cd = std::complex<double>;
-constexpr double kPi = std::numbers::pi;
 
 // ground --k1(1+i eta1)-- m1 --k2(1+i eta2)-- m2
 struct Chain {
@@ -147,11 +147,11 @@ TEST(LumpedModes, ModalExpansionEqualsDirectSolveOnSeed002) {
   }
 }
 
-}  // namespace
+}  // namespace solve_lumped_modes_test
 }  // namespace nvh
 
 namespace nvh {
-namespace {
+namespace solve_lumped_modes_test {
 
 // m on k and c to ground: s = -zeta w_n +- i w_n sqrt(1 - zeta^2), zeta = c / (2 sqrt(k m)).
 TEST(LumpedDampedModes, ViscousOscillatorMatchesClosedForm) {
@@ -200,5 +200,5 @@ TEST(LumpedDampedModes, ProportionalDampingOfTheChainMatchesTheModalRatios) {
   }
 }
 
-}  // namespace
+}  // namespace solve_lumped_modes_test
 }  // namespace nvh

@@ -11,15 +11,14 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "model/force_law.h"
 #include "solve/lumped_modes.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace solve_lumped_time_model_test {
 
 // K(m) = pi / (2 AGM(1, sqrt(1 - m))), m the parameter (K(m) = int_0^pi/2 (1 - m sin^2)^-1/2).
 double EllipticK(double m) {
@@ -195,5 +194,5 @@ TEST(LumpedTimeModel, LawMustMatchTheLinearStiffness) {
   EXPECT_THROW(AssembleLumped(m), InputError);
 }
 
-}  // namespace
+}  // namespace solve_lumped_time_model_test
 }  // namespace nvh

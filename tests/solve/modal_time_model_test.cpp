@@ -13,15 +13,14 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/force_law.h"
 #include "solve/reduced_model.h"
 #include "test_systems.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace solve_modal_time_model_test {
 
 // Steel rod, 1 m, 1 cm^2, 40 elements, clamped at node 0: f_n = (2n - 1) c / 4L, c = 5172 m/s
 // (1293, 3879, 6466, 9052, 11638, 14224 Hz; the mesh adds < 0.1 % at mode 6).
@@ -379,5 +378,5 @@ TEST(ModalTimeModel, BadInputNamesTheDof) {
       << message(in);
 }
 
-}  // namespace
+}  // namespace solve_modal_time_model_test
 }  // namespace nvh

@@ -6,13 +6,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
+namespace solve_modes_test {
 
 TEST(SolveModes, TwoDofMatchesClosedForm) {
   // Ground -k1- m1 -k2- m2: m1 m2 l^2 - ((k1 + k2) m2 + k2 m1) l + k1 k2 = 0.
@@ -198,5 +197,5 @@ TEST(SolveModes, BadOptionsAreInputErrors) {
   EXPECT_THROW(ComputeModes(bad, opt), InputError);
 }
 
-}  // namespace
+}  // namespace solve_modes_test
 }  // namespace nvh

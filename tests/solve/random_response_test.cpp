@@ -9,14 +9,13 @@
 #include <complex>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "model/lumped_model.h"
 #include "solve/lumped_modes.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kTwoPi = 2 * std::numbers::pi;
+namespace solve_random_response_test {
 
 TEST(RandomResponse, SdofUnderWhiteNoiseHasTheClosedFormMeanSquare) {
   // x'' m + c x' + k x = F, F white with one-sided PSD G (N^2/Hz): the mean square of x is
@@ -86,5 +85,5 @@ TEST(RandomResponse, BadSizesAndGridsAreInputErrors) {
   EXPECT_THROW(MeanSquare({1, 2}, {1}), InputError);
 }
 
-}  // namespace
+}  // namespace solve_random_response_test
 }  // namespace nvh

@@ -15,6 +15,7 @@
 
 #include "acoustics/psd_bands.h"
 #include "acoustics/welch.h"
+#include "core/constants.h"
 #include "model/lumped_model.h"
 #include "model/time_function.h"
 #include "solve/lumped_modes.h"
@@ -23,9 +24,8 @@
 #include "solve/time_integration.h"
 
 namespace nvh {
-namespace {
+namespace solve_random_response_time_test {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kHalfBase = 1.2;  // m, a: springs at +-a
 constexpr double kSpeed = 20.0;    // m/s
 constexpr double kPeriod = 64.0;   // s, T: the input repeats, lines at k / T
@@ -154,5 +154,5 @@ TEST(RandomResponseTime, LaggedInputsMatchATimeDomainSimulation) {
   EXPECT_GE(compared, 6);
 }
 
-}  // namespace
+}  // namespace solve_random_response_time_test
 }  // namespace nvh

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "solve/direct_response.h"
 #include "solve/frequency_response.h"
@@ -13,9 +14,8 @@
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
+namespace solve_response_test {
 
-constexpr double kPi = 3.14159265358979323846;
 using cd = std::complex<double>;
 
 // Ground (DOF 0, fixed) -k1- m1 (DOF 1) -k2- m2 (DOF 2), hysteretic loss factor eta.
@@ -230,5 +230,5 @@ TEST(SolveResponse, FrequencyGrid) {
   EXPECT_THROW(FrequencyGrid(0, 5, 0), InputError);
 }
 
-}  // namespace
+}  // namespace solve_response_test
 }  // namespace nvh

@@ -10,14 +10,13 @@
 #include <limits>
 #include <numbers>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
 #include "model/force_law.h"
 
 namespace nvh {
-namespace {
-
-constexpr double kPi = std::numbers::pi;
+namespace solve_time_integration_test {
 
 // One free DOF "x" on ground: m x'' + c x' + k x = f(t).
 TimeDomainModel Sdof(double m, double c, double k) {
@@ -249,5 +248,5 @@ TEST(HhtIntegration, RejectsBadSettings) {
   EXPECT_THROW(IntegrateHht(wrong, RunSettings(0.0, 1e-3, 1.0)), InputError);
 }
 
-}  // namespace
+}  // namespace solve_time_integration_test
 }  // namespace nvh

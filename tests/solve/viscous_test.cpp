@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/constants.h"
 #include "core/error.h"
 #include "mesh/mesh.h"
 #include "model/model_builder.h"
@@ -15,9 +16,8 @@
 #include "solve/test_systems.h"
 
 namespace nvh {
-namespace {
+namespace solve_viscous_test {
 
-constexpr double kTwoPi = 6.283185307179586;
 using cd = std::complex<double>;
 
 constexpr double kM = 2.0, kK = 8e5, kC = 120.0, kEta = 0.02;  // kg, N/m, N s/m, -
@@ -109,5 +109,5 @@ TEST(ViscousDamping, SpringDashpotOfTheModelLayer) {
   EXPECT_THROW(BuildModel(Mesh{}, d), InputError);
 }
 
-}  // namespace
+}  // namespace solve_viscous_test
 }  // namespace nvh

@@ -177,8 +177,9 @@ std::array<std::complex<double>, 2> PointMotion(const CoachModel& m, const Eigen
   return {uy, uz};
 }
 
-ShapeFigureRequest ModeShape(const CoachRideSettings& s, const CoachModel& m, const Display& d,
-                             const CoachMode& mode, int index, const std::string& mesh_name) {
+ShapeFigureRequest ModeShapeFigure(const CoachRideSettings& s, const CoachModel& m,
+                                   const Display& d, const CoachMode& mode, int index,
+                                   const std::string& mesh_name) {
   const Eigen::VectorXcd u = mode.shape.cast<std::complex<double>>();
   const size_t n = d.tubes.mesh.nodes.size();
   std::vector<std::complex<double>> shape(3 * n, 0.0);
@@ -255,7 +256,8 @@ void CoachRideFigures(const CoachRideSettings& s, const CoachRideResult& r, Anal
   const Display d = BuildDisplay(r.model);
   const std::string mesh_name = stem + "_beams";
   for (size_t i = 0; i < r.modes.size() && i < 8; ++i)
-    out.shapes.push_back(ModeShape(s, r.model, d, r.modes[i], static_cast<int>(i), mesh_name));
+    out.shapes.push_back(
+        ModeShapeFigure(s, r.model, d, r.modes[i], static_cast<int>(i), mesh_name));
   out.meshes.emplace_back(mesh_name, d.tubes.mesh);
 }
 

@@ -9,8 +9,6 @@
 namespace nvh {
 namespace {
 
-constexpr const char* kMass[2] = {"bogie", "body"};
-
 std::vector<double> Scaled(const std::vector<double>& v, double factor) {
   std::vector<double> out;
   for (double x : v) out.push_back(factor * x);
@@ -38,9 +36,10 @@ ReportTable RideTable(const QuarterVehicleSettings& s, const RideResponse& r) {
                  "acceleration PSD peak at (Hz)"},
                 {}};
   for (int k = 0; k < 2; ++k)
-    t.rows.push_back(
-        {kMass[k], Fmt(1e3 * r.rms_displacement[k], "%.3f"), Fmt(r.rms_acceleration[k], "%.4f"),
-         Fmt(r.rms_acceleration[k] / kGravity, "%.5f"), Fmt(r.peak_frequency_hz[k], "%.2f")});
+    t.rows.push_back({kQuarterVehicleMasses[k], Fmt(1e3 * r.rms_displacement[k], "%.3f"),
+                      Fmt(r.rms_acceleration[k], "%.4f"),
+                      Fmt(r.rms_acceleration[k] / kGravity, "%.5f"),
+                      Fmt(r.peak_frequency_hz[k], "%.2f")});
   return t;
 }
 
@@ -49,8 +48,8 @@ LineChart AccelerationChart(const RideResponse& r) {
   c.title = "Quarter vehicle: acceleration PSD on the random track";
   c.y.label = "Acceleration PSD level (dB re (1e-6 m/s²)²/Hz)";
   for (int k = 0; k < 2; ++k)
-    c.series.push_back(
-        MakeLineSeries(kMass[k], r.frequency_hz, PsdLevel(r.acceleration_psd[k], kAccelRef)));
+    c.series.push_back(MakeLineSeries(kQuarterVehicleMasses[k], r.frequency_hz,
+                                      PsdLevel(r.acceleration_psd[k], kAccelRef)));
   return c;
 }
 
@@ -77,7 +76,7 @@ ResultValue QuarterVehicleRideJson(const QuarterVehicleSettings& s, const RideRe
   j["input_psd_m2_per_hz"] = r.input_psd;
   j["input_rms_m"] = r.input_rms;
   for (int k = 0; k < 2; ++k) {
-    ResultValue& e = j[kMass[k]];
+    ResultValue& e = j[kQuarterVehicleMasses[k]];
     e["displacement_psd_m2_per_hz"] = r.displacement_psd[k];
     e["acceleration_psd_m2_per_s4_per_hz"] = r.acceleration_psd[k];
     e["acceleration_psd_g2_per_hz"] = Scaled(r.acceleration_psd[k], 1 / (kGravity * kGravity));

@@ -8,8 +8,6 @@
 namespace nvh {
 namespace {
 
-constexpr const char* kMass[2] = {"bogie", "body"};
-
 ReportTable StepTable(const QuarterVehicleSettings& s, const QuarterVehicleResult& r) {
   ReportTable t{"Quarter vehicle '" + s.name + "': response to a " + Fmt(1e3 * s.step_amplitude) +
                     " mm rounded step (eq. 18, tau = w_n1 t), linear and with preloaded cubic "
@@ -61,8 +59,8 @@ LineChart StepChart(const StepCase& c) {
 ResultValue RunJson(const StepRun& run) {
   ResultValue j = ResultValue::Object();
   for (int k = 0; k < 2; ++k) {
-    j[kMass[k]]["peak_m"] = run.peak[k];
-    j[kMass[k]]["peak_time_s"] = run.peak_time[k];
+    j[kQuarterVehicleMasses[k]]["peak_m"] = run.peak[k];
+    j[kQuarterVehicleMasses[k]]["peak_time_s"] = run.peak_time[k];
   }
   j["final_bogie_m"] = run.bogie.back();
   j["final_body_m"] = run.body.back();

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 
 constexpr double kGravity = 9.80665;  // m/s^2, to turn the paper's kilograms of load into N
 
-std::pair<double, double> Range(TableReader& t, const std::string& key, const std::string& unit,
-                                std::vector<double> def) {
+std::pair<double, double> NonNegativeRange(TableReader& t, const std::string& key,
+                                           const std::string& unit, std::vector<double> def) {
   const std::vector<double> r = t.Numbers(key, unit, def);
   if (r.size() != 2 || !(r[0] >= 0) || !(r[1] > r[0]))
     t.Fail(key, "expected [lo, hi] with 0 <= lo < hi (" + unit + ")");
@@ -152,13 +152,13 @@ CoachRideSettings ParseCoachRideKeys(TableReader& t, const KeyContext& keys) {
   s.speed = t.Positive("speed_kmh", "km/h", 90) / 3.6;
   s.vertical = Irregularity(t, "vertical_irregularity", "indian_vertical");
   s.lateral = Irregularity(t, "lateral_irregularity", "indian_lateral");
-  const auto [lambda_lo, lambda_hi] = Range(t, "wavelength_range_m", "m", {0.5, 250});
+  const auto [lambda_lo, lambda_hi] = NonNegativeRange(t, "wavelength_range_m", "m", {0.5, 250});
   for (IrregularityPsd* p : {&s.vertical, &s.lateral}) {
     p->wavelength_min = lambda_lo;
     p->wavelength_max = lambda_hi;
     ValidateIrregularity(*p);
   }
-  std::tie(s.f_lo_hz, s.f_hi_hz) = Range(t, "frequency_range_hz", "Hz", {0.1, 40});
+  std::tie(s.f_lo_hz, s.f_hi_hz) = NonNegativeRange(t, "frequency_range_hz", "Hz", {0.1, 40});
   if (!(s.f_lo_hz > 0)) t.Fail("frequency_range_hz", "the lower frequency must be > 0 Hz");
   s.frequency_points = static_cast<int>(t.Integer("frequency_points", 2, 100000, 600));
   s.body_points = t.Strings("body_points");
@@ -185,7 +185,7 @@ CoachRideSettings ParseCoachRideKeys(TableReader& t, const KeyContext& keys) {
       if (std::find(known.begin(), known.end(), p) == known.end())
         st->Fail("parameters", "unknown design parameter '" + p + "'");
     std::tie(s.sensitivity_f_lo_hz, s.sensitivity_f_hi_hz) =
-        Range(*st, "frequency_range_hz", "Hz", {0.1, 20});
+        NonNegativeRange(*st, "frequency_range_hz", "Hz", {0.1, 20});
     if (!(s.sensitivity_f_lo_hz > 0))
       st->Fail("frequency_range_hz", "the lower frequency must be > 0 Hz");
     s.sensitivity_points = static_cast<int>(st->Integer("frequency_points", 2, 10000, 200));
@@ -195,7 +195,7 @@ CoachRideSettings ParseCoachRideKeys(TableReader& t, const KeyContext& keys) {
   if (std::optional<TableReader> st = t.Table("equipment_study")) {
     CoachEquipmentStudy q;
     q.equipment = st->String("equipment");
-    std::tie(q.x_lo, q.x_hi) = Range(*st, "range_m", "m", {});
+    std::tie(q.x_lo, q.x_hi) = NonNegativeRange(*st, "range_m", "m", {});
     q.positions = static_cast<int>(st->Integer("positions", 2, 1000, 21));
     q.frequency_points = static_cast<int>(st->Integer("frequency_points", 2, 100000, 300));
     st->Finish();

@@ -4,6 +4,7 @@
 #include "config/number_table.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
+#include "model/dof.h"
 #include "model/tabulated_stiffness.h"
 
 #include <cmath>
@@ -11,8 +12,6 @@
 
 namespace nvh {
 namespace {
-
-const char* const kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
 
 std::array<double, 6> SixNumbers(TableReader& t, const std::string& key, const std::string& unit,
                                  double def) {

@@ -20,8 +20,8 @@ double ParallelSum(TableReader& t, const std::string& key, const std::string& un
 }
 
 // [lo, hi] with 0 < lo < hi.
-std::pair<double, double> Range(TableReader& t, const std::string& key, const std::string& unit,
-                                std::vector<double> def) {
+std::pair<double, double> PositiveRange(TableReader& t, const std::string& key,
+                                        const std::string& unit, std::vector<double> def) {
   const std::vector<double> r = t.Numbers(key, unit, def);
   if (r.size() != 2 || !(r[0] > 0) || !(r[1] > r[0]))
     t.Fail(key, "expected [lo, hi] with 0 < lo < hi (" + unit + ")");
@@ -44,12 +44,12 @@ QuarterVehicleRide ParseRide(TableReader& t) {
     r.irregularity =
         kind == "indian_vertical" ? IndianVerticalIrregularity() : IndianLateralIrregularity();
   }
-  const auto [lambda_lo, lambda_hi] = Range(
+  const auto [lambda_lo, lambda_hi] = PositiveRange(
       t, "wavelength_range_m", "m", {r.irregularity.wavelength_min, r.irregularity.wavelength_max});
   r.irregularity.wavelength_min = lambda_lo;
   r.irregularity.wavelength_max = lambda_hi;
   r.irregularity.where = t.Where("irregularity") + " (" + kind + ")";
-  std::tie(r.f_lo_hz, r.f_hi_hz) = Range(t, "frequency_range_hz", "Hz", {0.1, 20});
+  std::tie(r.f_lo_hz, r.f_hi_hz) = PositiveRange(t, "frequency_range_hz", "Hz", {0.1, 20});
   r.frequency_points = static_cast<int>(t.Integer("frequency_points", 2, 100000, 1000));
   t.Finish();
   ValidateIrregularity(r.irregularity);
@@ -68,10 +68,10 @@ QuarterVehicleSettings ParseQuarterVehicleKeys(TableReader& t, const KeyContext&
   s.secondary_stiffness = ParallelSum(t, "secondary_springs", "N/m");
   s.primary_damping = ParallelSum(t, "primary_dampers", "N s/m");
   s.secondary_damping = ParallelSum(t, "secondary_dampers", "N s/m");
-  std::tie(s.f_lo_hz, s.f_hi_hz) = Range(t, "frequency_range_hz", "Hz", {0.1, 20});
+  std::tie(s.f_lo_hz, s.f_hi_hz) = PositiveRange(t, "frequency_range_hz", "Hz", {0.1, 20});
   s.frequency_points = static_cast<int>(t.Integer("frequency_points", 2, 100000, 400));
-  std::tie(s.speed_lo, s.speed_hi) = Range(t, "speed_range_m_per_s", "m/s", {5, 50});
-  std::tie(s.wavelength_lo, s.wavelength_hi) = Range(t, "wavelength_range_m", "m", {1, 20});
+  std::tie(s.speed_lo, s.speed_hi) = PositiveRange(t, "speed_range_m_per_s", "m/s", {5, 50});
+  std::tie(s.wavelength_lo, s.wavelength_hi) = PositiveRange(t, "wavelength_range_m", "m", {1, 20});
   s.speed_points = static_cast<int>(t.Integer("speed_points", 2, 2000, 91));
   s.wavelength_points = static_cast<int>(t.Integer("wavelength_points", 2, 2000, 77));
   s.case_speed = t.Positive("case_speed_kmh", "km/h", 80) / 3.6;

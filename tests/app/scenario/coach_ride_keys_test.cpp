@@ -12,7 +12,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_scenario_coach_ride_keys_test {
 
 namespace fs = std::filesystem;
 const fs::path kScenarios = fs::path(NVH_SOURCE_DIR) / "scenarios";
@@ -131,5 +131,5 @@ TEST(CoachRideKeys, BadInputNamesFileLineKey) {
   EXPECT_NE(file.find("coach_file"), std::string::npos) << file;
 }
 
-}  // namespace
+}  // namespace app_scenario_coach_ride_keys_test
 }  // namespace nvh

@@ -11,7 +11,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_scenario_lumped_model_keys_test {
 
 namespace fs = std::filesystem;
 const fs::path kData = fs::path(NVH_TEST_DATA_DIR) / "app";
@@ -66,5 +66,5 @@ TEST(LumpedModelKeys, BadLawsNameFileLineKey) {
   EXPECT_NE(type.find("spring[0].law.type"), std::string::npos) << type;
 }
 
-}  // namespace
+}  // namespace app_scenario_lumped_model_keys_test
 }  // namespace nvh

@@ -15,7 +15,7 @@
 #include "core/error.h"
 
 namespace nvh {
-namespace {
+namespace app_scenario_structure_borne_noise_keys_test {
 
 namespace fs = std::filesystem;
 
@@ -88,5 +88,5 @@ TEST_F(StructureBorneNoiseKeysTest, MissingRoughnessFileNamesTheKey) {
   }
 }
 
-}  // namespace
+}  // namespace app_scenario_structure_borne_noise_keys_test
 }  // namespace nvh
