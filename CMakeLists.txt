@@ -64,6 +64,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)
+# XXH3 content hashes (cache keys, checksums), linked privately to nvh_core (core/hash.cpp).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 # FFTW3 (double precision), linked privately to nvh_acoustics and used in fft.cpp only.
 pkg_check_modules(FFTW3 IMPORTED_TARGET fftw3)

@@ -53,3 +53,10 @@ foreach(extra browser browser_player)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${extra}/tests.cmake)
   endif()
 endforeach()
+
+# No test reads or writes the user's cache folder: `nvhreport run` under ctest keeps its
+# modal-basis cache in the build tree (fresh in a fresh clone).
+get_property(nvh_all_tests DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY TESTS)
+foreach(t ${nvh_all_tests})
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache)
+endforeach()

@@ -3,6 +3,6 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/tools/setup.sh"
-"$root/tools/build.sh"
+"$root/tools/build.sh" --product
 cd "$root"
 exec "$root/build/nvhreport" run --out "$root/out" "$@"

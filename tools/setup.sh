@@ -4,10 +4,10 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make ninja-build pkg-config
   libeigen3-dev libsuitesparse-dev libopenblas0-pthread libopenblas-dev libspectra-dev
   libassimp-dev libosmesa6-dev libpng-dev libwebp-dev libfreetype-dev fonts-dejavu-core
-  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev libfftw3-dev
+  libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libkainjow-mustache-dev libfftw3-dev libxxhash-dev
 )
 if [[ "${1:-}" == "--tests" ]]; then
   # googletest for the suite; chromium + node/npm for the browser tests of the HTML report;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "solve/modal_cache.h"
 
 namespace nvh {
 namespace {
@@ -35,6 +36,14 @@ std::shared_ptr<const ModalResult> DirectModes::Modes(const StructuralSystem& sy
   return std::make_shared<const ModalResult>(ComputeModes(system, options));
 }
 
+std::shared_ptr<const ModalResult> SharedModes::Solve(const StructuralSystem& system,
+                                                      const ModalOptions& options) {
+  bool hit = false;
+  auto modes = std::make_shared<const ModalResult>(CachedModes(store_, system, options, &hit));
+  ++(hit ? cache_hits_ : solves_);
+  return modes;
+}
+
 void SharedModes::Expect(const std::string& key, const ModalOptions& options) {
   Entry& e = entries_[key];
   NVH_CHECK(!e.modes, "modes are expected before any is computed");
@@ -49,10 +58,8 @@ void SharedModes::Bind(const std::string& key, const StructuralSystem& system) {
 std::shared_ptr<const ModalResult> SharedModes::Modes(const StructuralSystem& system,
                                                       const ModalOptions& options) {
   const auto key = keys_.find(&system);
-  if (key == keys_.end()) {  // a model nobody announced: nothing to share
-    ++solves_;
-    return std::make_shared<const ModalResult>(ComputeModes(system, options));
-  }
+  if (key == keys_.end())  // a model nobody announced: nothing to share within the run
+    return Solve(system, options);
   Entry& e = entries_[key->second];
   const bool covered = e.modes && SameSolverSettings(e.computed, options) &&
                        e.computed.max_frequency_hz >= options.max_frequency_hz;
@@ -60,9 +67,8 @@ std::shared_ptr<const ModalResult> SharedModes::Modes(const StructuralSystem& sy
     ModalOptions want = options;
     if (e.expected && SameSolverSettings(e.merged, options)) want = Union(e.merged, options);
     if (e.modes && SameSolverSettings(e.computed, options)) want = Union(want, e.computed);
-    e.modes = std::make_shared<const ModalResult>(ComputeModes(system, want));
+    e.modes = Solve(system, want);
     e.computed = want;
-    ++solves_;
   }
   return Prefix(e.modes, options.max_frequency_hz);
 }

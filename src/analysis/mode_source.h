@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "core/content_store.h"
 #include "solve/modes.h"
 
 namespace nvh {
@@ -37,16 +38,21 @@ class DirectModes final : public ModeSource {
 // (before any is made), Bind() names the system a key's model was built as. The first request
 // of a model computes the union of everything expected of it: the highest frequency limit and
 // the lowest reference frequency. A request that asks for more than was computed (or with other
-// solver settings) is solved again, and that larger result is kept.
+// solver settings) is solved again, and that larger result is kept. With a store
+// (solve/modal_cache.h), each solve is first looked up there and a computed one is kept there.
 class SharedModes final : public ModeSource {
  public:
+  explicit SharedModes(ContentStore* store = nullptr) : store_(store) {}
   void Expect(const std::string& key, const ModalOptions& options);
   void Bind(const std::string& key, const StructuralSystem& system);
   std::shared_ptr<const ModalResult> Modes(const StructuralSystem& system,
                                            const ModalOptions& options) override;
-  int solves() const { return solves_; }  // eigen solves done so far
+  int solves() const { return solves_; }          // eigen solves done so far
+  int cache_hits() const { return cache_hits_; }  // solves the store answered instead
 
  private:
+  std::shared_ptr<const ModalResult> Solve(const StructuralSystem& system,
+                                           const ModalOptions& options);
   struct Entry {
     bool expected = false;
     ModalOptions merged;  // the union of the expected requests
@@ -55,7 +61,9 @@ class SharedModes final : public ModeSource {
   };
   std::map<std::string, Entry> entries_;
   std::map<const StructuralSystem*, std::string> keys_;
+  ContentStore* store_ = nullptr;
   int solves_ = 0;
+  int cache_hits_ = 0;
 };
 
 }  // namespace nvh

@@ -5,11 +5,13 @@
 #include <atomic>
 #include <cstdlib>
 #include <ctime>
+#include <memory>
 #include <thread>
 
 #include "app/commands.h"
 #include "app/console_progress.h"
 #include "app/scenario_runner.h"
+#include "core/content_store.h"
 #include "core/error.h"
 #include "core/paths.h"
 #include "report/figures.h"
@@ -22,9 +24,24 @@ namespace fs = std::filesystem;
 struct RunOptions {
   std::vector<std::string> scenarios;
   std::string out = "out";
-  int jobs = 1;
+  int jobs = 0;  // 0: one per core
   bool quiet = false;
+  std::string cache;  // empty: DefaultCacheDir()
+  bool no_cache = false;
+  double cache_size_gb = 4;
 };
+
+// The modal-basis cache of this run, or null (--no-cache, or no folder to put it in).
+std::unique_ptr<ContentStore> OpenCache(const RunOptions& opt, StderrProgress& printer) {
+  if (opt.no_cache) return nullptr;
+  const fs::path dir = opt.cache.empty() ? DefaultCacheDir() : fs::path(opt.cache);
+  if (dir.empty()) {
+    printer.Line("run", "no cache: neither XDG_CACHE_HOME nor HOME is set (use --cache DIR)");
+    return nullptr;
+  }
+  const auto bytes = static_cast<std::uint64_t>(opt.cache_size_gb * 1024 * 1024 * 1024);
+  return std::make_unique<ContentStore>(dir, std::max<std::uint64_t>(bytes, 1));
+}
 
 std::vector<fs::path> DefaultScenarios() {
   std::vector<fs::path> files;
@@ -68,8 +85,10 @@ int Run(const RunOptions& opt) {
     stems.push_back(stem);
   }
 
+  const std::unique_ptr<ContentStore> cache = OpenCache(opt, printer);
   RunContext ctx;
   ctx.out_root = opt.out;
+  ctx.cache = cache.get();
   FigureMaker figures;
   ctx.figures = &figures;
   try {
@@ -87,7 +106,9 @@ int Run(const RunOptions& opt) {
       outcomes[i] = RunScenarioFile(files[i], ctx, progress);
     }
   };
-  const int jobs = std::max(1, std::min<int>(opt.jobs, static_cast<int>(files.size())));
+  const int wanted =
+      opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  const int jobs = std::max(1, std::min<int>(wanted, static_cast<int>(files.size())));
   std::vector<std::thread> pool;
   for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
   worker();
@@ -110,6 +131,8 @@ int Run(const RunOptions& opt) {
     std::fprintf(stderr, "nvhreport run: writing the index failed: %s\n", e.what());
     return kExitFailed;
   }
+  if (cache && cache->stats().write_failures > 0)
+    printer.Line("run", "cache not written: " + cache->last_error());
   printer.Line("run",
                std::to_string(files.size() - failed) + " of " + std::to_string(files.size()) +
                    " scenario(s) succeeded; index: " + (ctx.out_root / "index.html").string());
@@ -122,8 +145,16 @@ std::function<int()> SetupRunCommand(CLI::App& sub) {
   auto opt = std::make_shared<RunOptions>();
   sub.add_option("scenarios", opt->scenarios, "Scenario files (default: scenarios/*.toml)");
   sub.add_option("--out", opt->out, "Output folder for the reports")->capture_default_str();
-  sub.add_option("--jobs,-j", opt->jobs, "Scenarios run in parallel")
-      ->check(CLI::Range(1, 64))
+  sub.add_option("--jobs,-j", opt->jobs, "Scenarios run in parallel (default: one per core)")
+      ->check(CLI::Range(1, 64));
+  CLI::Option* cache =
+      sub.add_option("--cache", opt->cache,
+                     "Folder of the modal-basis cache (default: $XDG_CACHE_HOME/nvhreport, else "
+                     "~/.cache/nvhreport)");
+  sub.add_flag("--no-cache", opt->no_cache, "Neither read nor write the cache")->excludes(cache);
+  sub.add_option("--cache-size", opt->cache_size_gb,
+                 "Cache bound in GiB; least recently used entries go first")
+      ->check(CLI::Range(0.001, 1e6))
       ->capture_default_str();
   sub.add_flag("--quiet,-q", opt->quiet, "No progress lines on stderr");
   return [opt] { return Run(*opt); };

@@ -76,8 +76,9 @@ std::vector<NamedPoint> SnapScenarioPoints(const Scenario& sc, const MeshSetting
   return snapped;
 }
 
-ScenarioModels::ScenarioModels(const Scenario& sc, std::vector<LoadedModel> meshes)
-    : sc_(sc), meshes_(std::move(meshes)) {}
+ScenarioModels::ScenarioModels(const Scenario& sc, std::vector<LoadedModel> meshes,
+                               ContentStore* cache)
+    : sc_(sc), meshes_(std::move(meshes)), modes_(cache) {}
 
 ScenarioModels::~ScenarioModels() = default;
 

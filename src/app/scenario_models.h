@@ -44,7 +44,9 @@ struct RefinedModel {
 
 class ScenarioModels {
  public:
-  ScenarioModels(const Scenario& sc, std::vector<LoadedModel> meshes);
+  // cache: where eigen solves are looked up and kept between runs (null: none).
+  ScenarioModels(const Scenario& sc, std::vector<LoadedModel> meshes,
+                 ContentStore* cache = nullptr);
   ~ScenarioModels();
 
   const Scenario& scenario() const { return sc_; }
@@ -65,6 +67,8 @@ class ScenarioModels {
   // analysis runs, each solve an analysis will ask modes() for.
   void ExpectModes(const std::string& mesh, bool shells_only, const ModalOptions& options);
   ModeSource& modes() { return modes_; }
+  int eigen_solves() const { return modes_.solves(); }
+  int cached_eigen_solves() const { return modes_.cache_hits(); }
 
   // [[lumped_model]] by name.
   const std::map<std::string, LumpedModel>& Lumped() const;

@@ -82,7 +82,7 @@ void RunScenario(const Scenario& sc, const RunContext& ctx, ProgressSink& progre
                  IndexEntry& entry) {
   std::vector<LoadedModel> meshes;
   for (const auto& spec : sc.meshes) meshes.push_back(LoadScenarioMesh(sc, spec, progress));
-  ScenarioModels models(sc, std::move(meshes));
+  ScenarioModels models(sc, std::move(meshes), ctx.cache);
 
   StagingDir staging(ctx.out_root, sc.stem);
   ScenarioPage page;
@@ -100,6 +100,9 @@ void RunScenario(const Scenario& sc, const RunContext& ctx, ProgressSink& progre
   results["synthetic"] = sc.synthetic;
 
   const AnalysisOutput analyses = RunAnalyses(sc, models, page, results, progress);
+  if (models.eigen_solves() + models.cached_eigen_solves() > 0)
+    progress.Stage("eigen solves: " + std::to_string(models.eigen_solves()) + " computed, " +
+                   std::to_string(models.cached_eigen_solves()) + " from the cache");
   RenderFigures(sc, models.meshes(), analyses, ctx, staging.path(), page, progress);
   results["renderer"] = page.renderer;
 

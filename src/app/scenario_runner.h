@@ -11,6 +11,7 @@
 
 namespace nvh {
 
+class ContentStore;
 class FigureMaker;
 
 struct ScenarioOutcome {
@@ -21,6 +22,7 @@ struct RunContext {
   std::filesystem::path out_root;
   std::filesystem::path template_dir;
   FigureMaker* figures = nullptr;  // shared; its methods serialise GL work internally
+  ContentStore* cache = nullptr;   // eigen solves kept between runs; null under --no-cache
 };
 
 // Never throws for bad input: failures are returned in the outcome with their message.

@@ -5,6 +5,7 @@ add_library(nvh_solve STATIC
   sparse_factor.cpp
   modes.cpp
   modes_finish.cpp
+  modal_cache.cpp  # modes kept between runs (core/content_store.h)
   frequency_response.cpp
   direct_response.cpp
   reduced_basis.cpp

@@ -24,6 +24,13 @@ set(bench $<TARGET_FILE:nvhreport-bench>)
 nvh_cli_test(bench_help 0 "structure_borne_noise" ${bench} --help)
 nvh_cli_test(bench_unknown_benchmark 2 "" ${bench} noise)
 
+# The modal-basis cache: warm and damaged-cache reports equal the cold one, byte for byte.
+add_test(NAME cli.cache_warm_equals_cold
+  COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DSCENARIO=tests/data/app/fe_plate.toml
+          -DOUT=${NVH_CLI_OUT}/cache_warm_cold -DWORKDIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_LIST_DIR}/cache_warm_equals_cold.cmake)
+nvh_cli_test(cache_excludes_no_cache 2 "--no-cache" ${exe} run --cache x --no-cache)
+
 # Every shipped scenario runs as its own test (MFEM runs its examples the same way).
 file(GLOB NVH_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
 foreach(sc ${NVH_SHIPPED_SCENARIOS})

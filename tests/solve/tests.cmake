@@ -14,6 +14,9 @@ list(APPEND NVH_TEST_SOURCES
   solve/guyan_test.cpp
 )
 list(APPEND NVH_TEST_LIBS nvh_solve)
+# The modal-basis cache; SharedModes comes from the analysis layer.
+list(APPEND NVH_TEST_SOURCES solve/modal_cache_test.cpp)
+list(APPEND NVH_TEST_LIBS nvh_analysis)
 # Bogie validation (issue 3): loads the coarse bogie mesh and builds the FE model.
 list(APPEND NVH_TEST_SOURCES solve/bogie_frf_test.cpp)
 # Exact constraints (rigid links, spiders, oriented spring frames) through every solver; uses the

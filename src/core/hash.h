@@ -1,0 +1,46 @@
+// Content hashes: XXH3 (Debian's libxxhash) behind a small streaming interface, for cache keys
+// (128 bits, as 32 hex digits) and entry checksums (64 bits). Not cryptographic: the cache they
+// address is the user's own, not an adversary's.
+//
+// Bytes are fed as they lie in memory: doubles and integers in the machine's byte order, so a key
+// is only ever compared with keys made on the same kind of machine (the cache is local).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace nvh {
+
+class ContentHasher {
+ public:
+  ContentHasher();
+  ~ContentHasher();
+  ContentHasher(const ContentHasher&) = delete;
+  ContentHasher& operator=(const ContentHasher&) = delete;
+
+  void Bytes(const void* data, size_t size);
+  // Each Add hashes its value's size as well, so ("ab", "c") and ("a", "bc") differ.
+  void Add(std::string_view text);
+  void Add(double x) { Bytes(&x, sizeof x); }
+  void Add(std::int64_t x) { Bytes(&x, sizeof x); }
+  void Add(int x) { Add(static_cast<std::int64_t>(x)); }
+  void Add(bool x) { Add(static_cast<std::int64_t>(x)); }
+  void Add(const std::vector<double>& v);
+  void Add(const std::vector<int>& v);
+
+  // 32 lower-case hex digits of the 128-bit XXH3 digest of everything added so far.
+  std::string Hex128() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// XXH3 64-bit digest of a buffer (entry checksums).
+std::uint64_t Checksum64(const void* data, size_t size);
+
+}  // namespace nvh

@@ -1,0 +1,192 @@
+#include "solve/modal_cache.h"
+
+#include <cstdint>
+#include <cstring>
+
+#include "core/hash.h"
+#include "core/paths.h"
+
+namespace nvh {
+namespace {
+
+// Bumped whenever ModalResult, the byte layout below or the key's contents change.
+constexpr std::int64_t kFormatVersion = 1;
+
+void AddSparse(ContentHasher& h, const SparseMatrixR& m) {
+  SparseMatrixR c = m;
+  c.makeCompressed();
+  h.Add(static_cast<std::int64_t>(c.rows()));
+  h.Add(static_cast<std::int64_t>(c.cols()));
+  h.Add(static_cast<std::int64_t>(c.nonZeros()));
+  h.Bytes(c.outerIndexPtr(), sizeof(int) * static_cast<size_t>(c.cols() + 1));
+  h.Bytes(c.innerIndexPtr(), sizeof(int) * static_cast<size_t>(c.nonZeros()));
+  h.Bytes(c.valuePtr(), sizeof(double) * static_cast<size_t>(c.nonZeros()));
+}
+
+class Writer {
+ public:
+  template <typename T>
+  void Pod(const T& x) {
+    out_.append(reinterpret_cast<const char*>(&x), sizeof x);
+  }
+  void Doubles(const std::vector<double>& v) {
+    Pod<std::uint64_t>(v.size());
+    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  }
+  void Matrix(const Eigen::MatrixXd& m) {
+    Pod<std::int64_t>(m.rows());
+    Pod<std::int64_t>(m.cols());
+    out_.append(reinterpret_cast<const char*>(m.data()),
+                static_cast<size_t>(m.size()) * sizeof(double));
+  }
+  std::string Take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& bytes) : bytes_(bytes) {}
+  template <typename T>
+  bool Pod(T& x) {
+    if (bytes_.size() - pos_ < sizeof x) return false;
+    std::memcpy(&x, bytes_.data() + pos_, sizeof x);
+    pos_ += sizeof x;
+    return true;
+  }
+  bool Doubles(std::vector<double>& v) {
+    std::uint64_t n = 0;
+    if (!Pod(n) || n > (bytes_.size() - pos_) / sizeof(double)) return false;
+    v.resize(n);
+    std::memcpy(v.data(), bytes_.data() + pos_, n * sizeof(double));
+    pos_ += n * sizeof(double);
+    return true;
+  }
+  bool Matrix(Eigen::MatrixXd& m) {
+    std::int64_t r = 0, c = 0;
+    if (!Pod(r) || !Pod(c) || r < 0 || c < 0) return false;
+    if (c > 0 && static_cast<std::uint64_t>(r) >
+                     (bytes_.size() - pos_) / sizeof(double) / static_cast<std::uint64_t>(c))
+      return false;
+    m.resize(r, c);
+    const size_t n = static_cast<size_t>(r * c) * sizeof(double);
+    std::memcpy(m.data(), bytes_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
+  bool AtEnd() const { return pos_ == bytes_.size(); }
+
+ private:
+  const std::string& bytes_;
+  size_t pos_ = 0;
+};
+
+}  // namespace
+
+std::string ModalCacheKey(const StructuralSystem& system, const ModalOptions& options) {
+  ContentHasher h;
+  h.Add(std::string_view("nvhreport modes"));
+  h.Add(kFormatVersion);
+  h.Add(std::string_view(SoftwareVersion()));
+  h.Add(system.dof_count);
+  AddSparse(h, system.stiffness);
+  AddSparse(h, system.mass);
+  h.Add(system.fixed_dofs);
+  h.Add(static_cast<std::int64_t>(system.constraints.size()));
+  for (const LinearConstraint& c : system.constraints) {
+    h.Add(c.slave_dof);
+    h.Add(static_cast<std::int64_t>(c.masters.size()));
+    for (const auto& [dof, coefficient] : c.masters) {
+      h.Add(dof);
+      h.Add(coefficient);
+    }
+  }
+  h.Add(static_cast<std::int64_t>(system.node_positions.size()));
+  for (const Vec3& p : system.node_positions) {
+    h.Add(p.x);
+    h.Add(p.y);
+    h.Add(p.z);
+  }
+  h.Add(static_cast<std::int64_t>(system.fd_springs.size()));
+  for (const FrequencyDependentSpring& s : system.fd_springs) {
+    h.Add(s.dof1);
+    h.Add(s.dof2);
+    const TwoPortStiffness k = s.law->At(options.reference_frequency_hz);
+    h.Add(k.k11.real());
+    h.Add(k.k22.real());
+    h.Add(k.k12.real());
+  }
+  h.Add(options.max_frequency_hz);
+  h.Add(options.reference_frequency_hz);
+  h.Add(options.rigid_threshold_hz);
+  h.Add(options.rigid_relative);
+  h.Add(options.slice_size);
+  h.Add(options.dense_threshold);
+  h.Add(options.tolerance);
+  return h.Hex128();
+}
+
+std::string SerializeModes(const ModalResult& m) {
+  Writer w;
+  w.Pod(kFormatVersion);
+  w.Doubles(m.eigenvalues);
+  w.Doubles(m.frequencies_hz);
+  w.Matrix(m.shapes);
+  w.Pod<std::int64_t>(m.rigid_body_count);
+  w.Matrix(m.effective_mass_fraction);
+  w.Pod<std::int64_t>(m.has_rotational_fractions);
+  w.Pod(m.reference_frequency_hz);
+  w.Pod(m.lowest_shift);
+  w.Pod<std::int64_t>(m.stats.slices);
+  w.Pod<std::int64_t>(m.stats.factorisations);
+  w.Pod<std::int64_t>(m.stats.operator_applications);
+  w.Pod<std::int64_t>(m.stats.dense);
+  w.Pod(m.stats.factor_seconds);
+  w.Pod(m.stats.lanczos_seconds);
+  w.Pod(m.stats.total_seconds);
+  return w.Take();
+}
+
+std::optional<ModalResult> DeserializeModes(const std::string& bytes) {
+  Reader r(bytes);
+  ModalResult m;
+  std::int64_t version = 0, rigid = 0, rotational = 0, slices = 0, factorisations = 0,
+               applications = 0, dense = 0;
+  const bool ok = r.Pod(version) && version == kFormatVersion && r.Doubles(m.eigenvalues) &&
+                  r.Doubles(m.frequencies_hz) && r.Matrix(m.shapes) && r.Pod(rigid) &&
+                  r.Matrix(m.effective_mass_fraction) && r.Pod(rotational) &&
+                  r.Pod(m.reference_frequency_hz) && r.Pod(m.lowest_shift) && r.Pod(slices) &&
+                  r.Pod(factorisations) && r.Pod(applications) && r.Pod(dense) &&
+                  r.Pod(m.stats.factor_seconds) && r.Pod(m.stats.lanczos_seconds) &&
+                  r.Pod(m.stats.total_seconds) && r.AtEnd();
+  const size_t n = m.eigenvalues.size();
+  if (!ok || m.frequencies_hz.size() != n || static_cast<size_t>(m.shapes.cols()) != n ||
+      rigid < 0 || static_cast<size_t>(rigid) > n)
+    return std::nullopt;
+  m.rigid_body_count = static_cast<int>(rigid);
+  m.has_rotational_fractions = rotational != 0;
+  m.stats.slices = static_cast<int>(slices);
+  m.stats.factorisations = static_cast<int>(factorisations);
+  m.stats.operator_applications = static_cast<int>(applications);
+  m.stats.dense = dense != 0;
+  return m;
+}
+
+ModalResult CachedModes(ContentStore* store, const StructuralSystem& system,
+                        const ModalOptions& options, bool* hit) {
+  if (hit) *hit = false;
+  if (!store) return ComputeModes(system, options);
+  const std::string key = ModalCacheKey(system, options);
+  if (const std::optional<std::string> bytes = store->Get(key)) {
+    if (std::optional<ModalResult> m = DeserializeModes(*bytes)) {
+      if (hit) *hit = true;
+      return std::move(*m);
+    }
+  }
+  ModalResult m = ComputeModes(system, options);
+  store->Put(key, SerializeModes(m));
+  return m;
+}
+
+}  // namespace nvh
