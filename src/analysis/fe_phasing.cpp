@@ -17,6 +17,7 @@
 #include "model/model_builder.h"
 #include "model/stiffness_law.h"
 #include "solve/enforced_motion.h"
+#include "solve/modal_cache.h"
 #include "solve/modes.h"
 
 namespace nvh {
@@ -95,7 +96,7 @@ Outputs ResponseOutputs(const FePhasingSettings& s, const BuiltModel& model,
 std::unique_ptr<EnforcedMotionSolver> MakeSolver(const FePhasingSettings& s,
                                                  const BuiltModel& model, const Drive& drive,
                                                  const ReducedEnforcedMotion*& reduced,
-                                                 ProgressSink& progress) {
+                                                 ProgressSink& progress, ContentStore* cache) {
   reduced = nullptr;
   if (s.direct) return std::make_unique<DirectEnforcedMotion>(model.system, drive.prescribed);
   EnforcedMotionOptions o;
@@ -104,7 +105,7 @@ std::unique_ptr<EnforcedMotionSolver> MakeSolver(const FePhasingSettings& s,
   o.modes.reference_frequency_hz = s.sweep.f_min_hz;
   progress.Stage("phasing '" + s.name + "': fixed-interface modes up to " +
                  Fmt(o.modes.max_frequency_hz, "%g") + " Hz");
-  auto r = std::make_unique<ReducedEnforcedMotion>(model.system, drive.prescribed, o);
+  auto r = std::make_unique<ReducedEnforcedMotion>(model.system, drive.prescribed, o, cache);
   reduced = r.get();
   return r;
 }
@@ -218,8 +219,8 @@ std::vector<GridResonance> ReducedResonances(const StructuralSystem& sys,
 // with shapes from its responses, or (direct method, adaptive grid) the held system's modes up to
 // the reduced method's limit. Empty for the direct method on a uniform grid.
 std::vector<GridResonance> HeldResonances(const FePhasingSettings& s, const BuiltModel& model,
-                                          const Drive& drive,
-                                          const ReducedEnforcedMotion* reduced) {
+                                          const Drive& drive, const ReducedEnforcedMotion* reduced,
+                                          ContentStore* cache) {
   if (reduced) return ReducedResonances(model.system, *reduced, drive);
   std::vector<GridResonance> out;
   if (s.sweep.grid != FrequencyGridKind::kAdaptive) return out;
@@ -227,7 +228,7 @@ std::vector<GridResonance> HeldResonances(const FePhasingSettings& s, const Buil
   o.max_frequency_hz =
       s.max_mode_frequency_hz > 0 ? s.max_mode_frequency_hz : 1.5 * s.sweep.f_max_hz;
   o.reference_frequency_hz = s.sweep.f_min_hz;
-  const ModalResult m = ComputeModes(HoldDofs(model.system, drive.prescribed), o);
+  const ModalResult m = CachedModes(cache, HoldDofs(model.system, drive.prescribed), o);
   for (size_t j = static_cast<size_t>(m.rigid_body_count); j < m.frequencies_hz.size(); ++j) {
     const double f = m.frequencies_hz[j];
     out.push_back(
@@ -383,16 +384,17 @@ void RefineUnresolvedPicks(const FePhasingSettings& s, const EnforcedMotionSolve
 }  // namespace
 
 FePhasingResult RunFePhasing(const FePhasingSettings& s, const BuiltModel& model, const Mesh& mesh,
-                             const std::vector<NamedPoint>& points, ProgressSink& progress) {
+                             const std::vector<NamedPoint>& points, ProgressSink& progress,
+                             ContentStore* cache) {
   const Drive drive = Excitation(s, model);
   Outputs outputs = ResponseOutputs(s, model, points);
   const ReducedEnforcedMotion* reduced = nullptr;
   const std::unique_ptr<EnforcedMotionSolver> solver =
-      MakeSolver(s, model, drive, reduced, progress);
+      MakeSolver(s, model, drive, reduced, progress, cache);
   FePhasingResult r;
   if (reduced || s.sweep.grid == FrequencyGridKind::kAdaptive)
     progress.Stage("phasing '" + s.name + "': modal loss factors of the fixed-interface modes");
-  const std::vector<GridResonance> resonances = HeldResonances(s, model, drive, reduced);
+  const std::vector<GridResonance> resonances = HeldResonances(s, model, drive, reduced, cache);
   for (const GridResonance& m : resonances) {
     r.natural_frequencies_hz.push_back(m.frequency_hz);
     r.modal_loss_factors.push_back(m.loss_factor);

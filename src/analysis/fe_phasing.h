@@ -27,6 +27,8 @@
 
 namespace nvh {
 
+class ContentStore;
+
 struct BuiltModel;
 
 struct FeExcitationSettings {
@@ -107,7 +109,9 @@ struct FePhasingResult {
 
 // points: the mesh's named points (roles pick the default response points). Throws InputError
 // naming the entry for unknown points, a DOF excited twice, no response points, no line to pick.
+// cache (may be null): where the fixed-interface eigen solve is looked up and kept.
 FePhasingResult RunFePhasing(const FePhasingSettings& s, const BuiltModel& model, const Mesh& mesh,
-                             const std::vector<NamedPoint>& points, ProgressSink& progress);
+                             const std::vector<NamedPoint>& points, ProgressSink& progress,
+                             ContentStore* cache = nullptr);
 
 }  // namespace nvh

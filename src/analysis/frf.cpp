@@ -57,7 +57,7 @@ std::vector<FrfResult> ReducedSweep(const FrfSettings& a, const BuiltModel& mode
   // modes still matter at response points far from the loads (bogie test: 1.58 dB -> 0.41 dB).
   ro.load_dofs = req.input_dofs;
   ro.load_dofs.insert(ro.load_dofs.end(), req.output_dofs.begin(), req.output_dofs.end());
-  const ReducedModel reduced(model.system, modes, ro);
+  const ReducedModel reduced(model.system, modes, ro, source.store());
   basis = reduced.basis_size();
   progress.Stage("frf '" + a.name + "': " + std::to_string(modes.frequencies_hz.size()) +
                  " modes + " + std::to_string(reduced.residual_count()) + " residual vectors, " +

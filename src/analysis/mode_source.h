@@ -25,6 +25,8 @@ class ModeSource {
   // The modes of `system` with every mode up to options.max_frequency_hz (and no more).
   virtual std::shared_ptr<const ModalResult> Modes(const StructuralSystem& system,
                                                    const ModalOptions& options) = 0;
+  // Where work derived from the modes (reduced bases) is kept between runs; null: nowhere.
+  virtual ContentStore* store() { return nullptr; }
 };
 
 // Computes every request on its own.
@@ -47,6 +49,7 @@ class SharedModes final : public ModeSource {
   void Bind(const std::string& key, const StructuralSystem& system);
   std::shared_ptr<const ModalResult> Modes(const StructuralSystem& system,
                                            const ModalOptions& options) override;
+  ContentStore* store() override { return store_; }
   int solves() const { return solves_; }          // eigen solves done so far
   int cache_hits() const { return cache_hits_; }  // solves the store answered instead
 

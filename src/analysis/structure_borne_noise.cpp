@@ -16,6 +16,7 @@
 #include "core/constants.h"
 #include "core/error.h"
 #include "core/format.h"
+#include "core/parallel.h"
 #include "model/dof.h"
 #include "model/model_builder.h"
 #include "solve/frequency_response.h"
@@ -332,7 +333,9 @@ ChainReceptances SolveNarrowband(Chain& c, const ReducedModel& reduced) {
   std::vector<std::vector<double>> press_by_wheel(nf, std::vector<double>(c.nw, 0.0));
   for (int v = 0; v < 2; ++v) {
     const std::vector<StiffnessLawPtr> laws = v == 0 ? std::vector<StiffnessLawPtr>{} : c.frozen;
-    for (size_t k = 0; k < nf; ++k) SolveLine(c, reduced, v, k, laws, rec, press_by_wheel[k]);
+    // Lines are independent and write only their own slots: split over the cores.
+    ParallelFor(nf, SweepThreads(),
+                [&](size_t k) { SolveLine(c, reduced, v, k, laws, rec, press_by_wheel[k]); });
   }
   for (size_t k = 0; k < nf; ++k)
     c.ods_wheel[k] =
@@ -554,7 +557,7 @@ StructureBorneNoiseResult RunStructureBorneNoise(const StructureBorneNoiseSettin
   const ModalResult& modes = *shared;
   ReductionOptions ro;
   ro.load_dofs = c.req.output_dofs;
-  const ReducedModel reduced(c.sys, modes, ro);
+  const ReducedModel reduced(c.sys, modes, ro, source.store());
   progress.Stage("structure_borne_noise '" + s.name +
                  "': " + std::to_string(modes.frequencies_hz.size()) + " modes + " +
                  std::to_string(reduced.residual_count()) + " residual vectors; " +

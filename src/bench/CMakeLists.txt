@@ -5,6 +5,7 @@
 add_library(nvh_bench STATIC
   compare_bench.cpp
   fe_bench.cpp
+  nightly_bench.cpp
   render_bench.cpp
   structure_borne_noise_bench.cpp
 )

@@ -8,6 +8,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/progress.h"
 
 namespace nvh::bench {
 
@@ -27,6 +32,23 @@ inline double SecondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// Records when each progress stage of a run began (a stage lasts until the next one starts).
+class StageClock final : public ProgressSink {
+ public:
+  void Stage(std::string_view name) override {
+    stages_.push_back({std::string(name), Clock::now()});
+  }
+  void Warning(std::string_view) override {}
+  struct Entry {
+    std::string name;
+    Clock::time_point at;
+  };
+  const std::vector<Entry>& stages() const { return stages_; }
+
+ private:
+  std::vector<Entry> stages_;
+};
+
 // Peak resident set of this process so far (MB).
 inline double PeakRssMb() {
   rusage u{};
@@ -42,5 +64,7 @@ int RunRenderBench(const BenchOptions& options);
 int RunCompareBench(const BenchOptions& options);
 // structure_borne_noise_bench.cpp: the chain of options.scenario, per stage.
 int RunStructureBorneNoiseBench(const BenchOptions& options);
+// nightly_bench.cpp: cold and warm runs of every scenarios/*.toml, stages, memory, warm/cold.
+int RunNightlyBench(const BenchOptions& options);
 
 }  // namespace nvh::bench

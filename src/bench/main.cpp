@@ -25,6 +25,8 @@ const std::vector<Benchmark>& Benchmarks() {
       {"compare", "ms per 1280x720 image pair against rendering the same chart", RunCompareBench},
       {"structure_borne_noise", "the structure-borne noise chain of --scenario, per stage",
        RunStructureBorneNoiseBench},
+      {"nightly", "cold and warm runs of scenarios/*.toml (both cores), stages, warm/cold",
+       RunNightlyBench},
   };
   return benchmarks;
 }

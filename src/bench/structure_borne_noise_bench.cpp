@@ -19,22 +19,6 @@
 namespace nvh::bench {
 namespace {
 
-class StageClock final : public ProgressSink {
- public:
-  void Stage(std::string_view name) override {
-    stages_.push_back({std::string(name), Clock::now()});
-  }
-  void Warning(std::string_view) override {}
-  struct Entry {
-    std::string name;
-    Clock::time_point at;
-  };
-  const std::vector<Entry>& stages() const { return stages_; }
-
- private:
-  std::vector<Entry> stages_;
-};
-
 bool StartsWith(const std::string& s, std::string_view prefix) {
   return s.rfind(prefix, 0) == 0;
 }

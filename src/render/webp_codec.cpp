@@ -10,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace nvh {
 namespace {
@@ -117,9 +118,16 @@ std::vector<std::uint8_t> EncodeWebpStill(const Image& image, const WebpOptions&
 
 EncodedOdsAnimation EncodeOdsAnimation(const std::vector<Image>& frames, const WebpOptions& o) {
   EncodedOdsAnimation out;
-  out.animation = EncodeAnimatedWebp(frames, o);
-  out.stills.reserve(frames.size());
-  for (const Image& f : frames) out.stills.push_back(EncodeWebpStill(f, o));
+  out.stills.resize(frames.size());
+  // Task 0 the animation, task k the still of frame k - 1: independent encoders on the cores
+  // (each writes only its own output, so the bytes do not depend on the thread count).
+  ParallelFor(frames.size() + 1, SweepThreads(), [&](size_t k) {
+    if (k == 0) {
+      out.animation = EncodeAnimatedWebp(frames, o);
+    } else {
+      out.stills[k - 1] = EncodeWebpStill(frames[k - 1], o);
+    }
+  });
   return out;
 }
 

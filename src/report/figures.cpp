@@ -230,8 +230,6 @@ void FigureMaker::Shape(const Mesh& mesh, const ShapeFigureRequest& request,
 
 ReportAnimation FigureMaker::Animation(const Mesh& mesh, const ShapeFigureRequest& request,
                                        const std::filesystem::path& scenario_dir) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  Renderer& r = impl_->Get();
   OdsAnimation anim;
   anim.mesh = &mesh;
   anim.case_name = request.case_name.empty() ? request.title : request.case_name;
@@ -242,7 +240,11 @@ ReportAnimation FigureMaker::Animation(const Mesh& mesh, const ShapeFigureReques
       anim.shape[i][k] = request.shape.empty()
                              ? std::complex<double>(request.displacement[3 * i + k])
                              : request.shape[3 * i + k];
-  const std::vector<Image> frames = r.RenderOdsFrames(anim, 960, 540);
+  std::vector<Image> frames;
+  {  // the GL context is shared; the encoding below runs outside its lock
+    std::lock_guard<std::mutex> lock(mutex_);
+    frames = impl_->Get().RenderOdsFrames(anim, 960, 540);
+  }
   const EncodedOdsAnimation enc = EncodeOdsAnimation(frames);
   const std::string stem = Slug(request.name);
   ReportAnimation out;

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "solve/direct_response.h"
 #include "solve/dof_partition.h"
+#include "solve/modal_cache.h"
 #include "solve/response_internal.h"
 #include "solve/sparse_factor.h"
 
@@ -242,12 +243,13 @@ struct ReducedEnforcedMotion::Impl {
   int nm = 0, nq = 0, np = 0;      // modes, modes + correction vectors, prescribed DOFs
   bool shifted = false;
 
-  Impl(const StructuralSystem& s, const std::vector<int>& p, const EnforcedMotionOptions& options)
+  Impl(const StructuralSystem& s, const std::vector<int>& p, const EnforcedMotionOptions& options,
+       ContentStore* cache)
       : system(s) {
     const StructuralSystem held = HoldDofs(s, p);
     const DofPartition dofs(held);
     const PrescribedField field = MakePrescribedField(dofs, p);
-    modes = ComputeModes(held, options.modes);
+    modes = CachedModes(cache, held, options.modes);
     nm = static_cast<int>(modes.shapes.cols());
     np = static_cast<int>(p.size());
     Eigen::MatrixXd x;
@@ -431,9 +433,10 @@ struct ReducedEnforcedMotion::Impl {
 
 ReducedEnforcedMotion::ReducedEnforcedMotion(const StructuralSystem& system,
                                              std::vector<int> prescribed_dofs,
-                                             const EnforcedMotionOptions& options) {
+                                             const EnforcedMotionOptions& options,
+                                             ContentStore* cache) {
   prescribed_ = std::move(prescribed_dofs);
-  impl_ = std::make_unique<Impl>(system, prescribed_, options);
+  impl_ = std::make_unique<Impl>(system, prescribed_, options, cache);
 }
 ReducedEnforcedMotion::~ReducedEnforcedMotion() = default;
 const ModalResult& ReducedEnforcedMotion::fixed_interface_modes() const {

@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 
+#include "core/content_store.h"
 #include "model/system.h"
 #include "solve/modes.h"
 
@@ -86,8 +87,9 @@ struct EnforcedMotionOptions {
 class ReducedEnforcedMotion final : public EnforcedMotionSolver {
  public:
   // Keeps a reference to system. Throws SolveError when the constraint-mode solve fails.
+  // cache (may be null): where the fixed-interface eigen solve is looked up and kept.
   ReducedEnforcedMotion(const StructuralSystem& system, std::vector<int> prescribed_dofs,
-                        const EnforcedMotionOptions& options);
+                        const EnforcedMotionOptions& options, ContentStore* cache = nullptr);
   ~ReducedEnforcedMotion() override;
   EnforcedMotionResult Solve(double frequency_hz, const Eigen::MatrixXcd& amplitudes,
                              const std::vector<int>& output_dofs) const override;

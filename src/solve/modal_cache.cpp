@@ -5,6 +5,7 @@
 
 #include "core/hash.h"
 #include "core/paths.h"
+#include "solve/reduced_internal.h"
 
 namespace nvh {
 namespace {
@@ -82,12 +83,9 @@ class Reader {
   size_t pos_ = 0;
 };
 
-}  // namespace
-
-std::string ModalCacheKey(const StructuralSystem& system, const ModalOptions& options) {
-  ContentHasher h;
-  h.Add(std::string_view("nvhreport modes"));
-  h.Add(kFormatVersion);
+// The system as the modal solver reads it: K, M, fixed DOFs, constraints, node positions, the
+// springs' DOFs and real stiffness at `reference_hz`.
+void AddSystem(ContentHasher& h, const StructuralSystem& system, double reference_hz) {
   h.Add(std::string_view(SoftwareVersion()));
   h.Add(system.dof_count);
   AddSparse(h, system.stiffness);
@@ -112,11 +110,26 @@ std::string ModalCacheKey(const StructuralSystem& system, const ModalOptions& op
   for (const FrequencyDependentSpring& s : system.fd_springs) {
     h.Add(s.dof1);
     h.Add(s.dof2);
-    const TwoPortStiffness k = s.law->At(options.reference_frequency_hz);
+    const TwoPortStiffness k = s.law->At(reference_hz);
     h.Add(k.k11.real());
     h.Add(k.k22.real());
     h.Add(k.k12.real());
   }
+}
+
+void AddMatrix(ContentHasher& h, const Eigen::MatrixXd& m) {
+  h.Add(static_cast<std::int64_t>(m.rows()));
+  h.Add(static_cast<std::int64_t>(m.cols()));
+  h.Bytes(m.data(), sizeof(double) * static_cast<size_t>(m.size()));
+}
+
+}  // namespace
+
+std::string ModalCacheKey(const StructuralSystem& system, const ModalOptions& options) {
+  ContentHasher h;
+  h.Add(std::string_view("nvhreport modes"));
+  h.Add(kFormatVersion);
+  AddSystem(h, system, options.reference_frequency_hz);
   h.Add(options.max_frequency_hz);
   h.Add(options.reference_frequency_hz);
   h.Add(options.rigid_threshold_hz);
@@ -187,6 +200,69 @@ ModalResult CachedModes(ContentStore* store, const StructuralSystem& system,
   ModalResult m = ComputeModes(system, options);
   store->Put(key, SerializeModes(m));
   return m;
+}
+
+namespace {
+
+std::string ReducedBasisKey(const StructuralSystem& system, const ModalResult& modes,
+                            const ReductionOptions& options) {
+  ContentHasher h;
+  h.Add(std::string_view("nvhreport reduced basis"));
+  h.Add(kFormatVersion);
+  AddSystem(h, system, modes.reference_frequency_hz);
+  AddSparse(h, system.damping_stiffness);
+  AddSparse(h, system.viscous_damping);
+  h.Add(modes.eigenvalues);
+  AddMatrix(h, modes.shapes);
+  h.Add(modes.rigid_body_count);
+  h.Add(modes.reference_frequency_hz);
+  h.Add(modes.lowest_shift);
+  h.Add(options.load_dofs);
+  h.Add(options.residual_vectors);
+  h.Add(options.residual_order);
+  h.Add(options.damper_residuals);
+  return h.Hex128();
+}
+
+std::string SerializeBasis(const ReducedBasis& b) {
+  Writer w;
+  w.Pod(kFormatVersion);
+  for (const Eigen::MatrixXd* m :
+       {&b.v, &b.kr, &b.er, &b.cr, &b.k_cf_v, &b.e_cf_v, &b.c_cf_v, &b.m_cf_v})
+    w.Matrix(*m);
+  w.Pod<std::int64_t>(b.viscous);
+  w.Pod<std::int64_t>(b.residuals);
+  return w.Take();
+}
+
+std::optional<ReducedBasis> DeserializeBasis(const std::string& bytes) {
+  Reader r(bytes);
+  ReducedBasis b;
+  std::int64_t version = 0, viscous = 0, residuals = 0;
+  bool ok = r.Pod(version) && version == kFormatVersion;
+  for (Eigen::MatrixXd* m : {&b.v, &b.kr, &b.er, &b.cr, &b.k_cf_v, &b.e_cf_v, &b.c_cf_v, &b.m_cf_v})
+    ok = ok && r.Matrix(*m);
+  ok = ok && r.Pod(viscous) && r.Pod(residuals) && r.AtEnd();
+  if (!ok || b.kr.rows() != b.v.cols() || residuals < 0 || residuals > b.v.cols())
+    return std::nullopt;
+  b.viscous = viscous != 0;
+  b.residuals = static_cast<int>(residuals);
+  return b;
+}
+
+}  // namespace
+
+ReducedBasis CachedReducedBasis(ContentStore* cache, const StructuralSystem& system,
+                                const DofPartition& dofs, const ModalResult& modes,
+                                const ReductionOptions& options) {
+  if (!cache) return BuildReducedBasis(system, dofs, modes, options);
+  const std::string key = ReducedBasisKey(system, modes, options);
+  if (const std::optional<std::string> bytes = cache->Get(key)) {
+    if (std::optional<ReducedBasis> b = DeserializeBasis(*bytes)) return std::move(*b);
+  }
+  ReducedBasis b = BuildReducedBasis(system, dofs, modes, options);
+  cache->Put(key, SerializeBasis(b));
+  return b;
 }
 
 }  // namespace nvh

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "core/content_store.h"
 #include "model/system.h"
 #include "solve/dof_partition.h"
 #include "solve/modes.h"
@@ -21,5 +22,12 @@ struct ReducedBasis {
 
 ReducedBasis BuildReducedBasis(const StructuralSystem& system, const DofPartition& dofs,
                                const ModalResult& modes, const ReductionOptions& options);
+
+// BuildReducedBasis through `cache` (may be null), keyed by everything it reads: the system's
+// K, K_eta, C, M, fixed DOFs, constraints and springs (real part at the modes' reference
+// frequency), the modes' bits, the options (solve/modal_cache.cpp).
+ReducedBasis CachedReducedBasis(ContentStore* cache, const StructuralSystem& system,
+                                const DofPartition& dofs, const ModalResult& modes,
+                                const ReductionOptions& options);
 
 }  // namespace nvh

@@ -56,8 +56,9 @@ struct ReducedModel::Impl {
   mutable std::mutex mutex;
   mutable std::shared_ptr<const Prepared> prepared;
 
-  Impl(const StructuralSystem& s, const ModalResult& modes, const ReductionOptions& options)
-      : system(s), dofs(s), basis(BuildReducedBasis(s, dofs, modes, options)) {
+  Impl(const StructuralSystem& s, const ModalResult& modes, const ReductionOptions& options,
+       ContentStore* cache)
+      : system(s), dofs(s), basis(CachedReducedBasis(cache, s, dofs, modes, options)) {
     spring_local.assign(dofs.free_count(), -1);
     for (const auto& spring : s.fd_springs) {
       for (int d : {spring.dof1, spring.dof2}) {
@@ -163,8 +164,8 @@ struct ReducedModel::Impl {
 };
 
 ReducedModel::ReducedModel(const StructuralSystem& system, const ModalResult& modes,
-                           const ReductionOptions& options)
-    : impl_(std::make_unique<Impl>(system, modes, options)) {}
+                           const ReductionOptions& options, ContentStore* cache)
+    : impl_(std::make_unique<Impl>(system, modes, options, cache)) {}
 ReducedModel::~ReducedModel() = default;
 int ReducedModel::basis_size() const {
   return static_cast<int>(impl_->basis.v.cols());

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/content_store.h"
 #include "model/system.h"
 #include "solve/dof_partition.h"
 #include "solve/frequency_response.h"
@@ -36,9 +37,11 @@ struct ReductionOptions {
 
 class ReducedModel final : public FrequencyResponseSolver {
  public:
-  // Keeps a reference to system. Throws SolveError if the static solve fails.
+  // Keeps a reference to system. Throws SolveError if the static solve fails. With a cache
+  // (solve/modal_cache.h) the basis and its projections are looked up there first and kept
+  // there when built: the same bytes either way.
   ReducedModel(const StructuralSystem& system, const ModalResult& modes,
-               const ReductionOptions& options);
+               const ReductionOptions& options, ContentStore* cache = nullptr);
   ~ReducedModel() override;
   FrfResult Solve(double frequency_hz, const FrfRequest& request) const override;
   // The same basis with other laws for the frequency-dependent springs (one entry per

@@ -11,12 +11,14 @@
 #include <memory>
 
 #include "analysis/mode_source.h"
+#include "solve/reduced_model.h"
 #include "test_systems.h"
 
 namespace nvh {
 namespace solve_modal_cache_test {
 
 namespace fs = std::filesystem;
+using cd = std::complex<double>;
 
 fs::path FreshDir(const std::string& name) {
   const fs::path dir = fs::path(NVH_TEST_OUTPUT_DIR) / "modal_cache" / name;
@@ -174,6 +176,38 @@ TEST(ModalCache, SecondRunTakesSharedModesFromTheStore) {
     run.Modes(s, high);
     EXPECT_EQ(run.solves(), 1);
   }
+}
+
+TEST(ModalCache, ReducedBasisFromTheStoreGivesTheSameResponse) {
+  const fs::path dir = FreshDir("reduced");
+  ContentStore store(dir, 64 << 20);
+  StructuralSystem s = Model();
+  s.damping_stiffness = 0.02 * s.stiffness;  // hysteretic damping: K_eta is projected too
+  const ModalResult modes = ComputeModes(s, Options());
+  ReductionOptions ro;
+  ro.load_dofs = {6 * 5 + 2};
+  FrfRequest req;
+  req.input_dofs = {6 * 5 + 2};
+  req.output_dofs = {6 * 5 + 2, 6 * 11 + 0, 0};
+  const ReducedModel plain(s, modes, ro);
+  const ReducedModel cold(s, modes, ro, &store);
+  EXPECT_EQ(store.stats().writes, 1);
+  const ReducedModel warm(s, modes, ro, &store);
+  EXPECT_EQ(store.stats().hits, 1);
+  EXPECT_EQ(warm.basis_size(), plain.basis_size());
+  EXPECT_EQ(warm.residual_count(), plain.residual_count());
+  EXPECT_GT(plain.residual_count(), 0);
+  for (double f : {5.0, 37.0, 250.0}) {  // not 0 Hz: the truss is free but for one mount
+    const FrfResult a = plain.Solve(f, req), b = cold.Solve(f, req), c = warm.Solve(f, req);
+    ASSERT_EQ(a.receptance.size(), 3);
+    EXPECT_EQ(std::memcmp(a.receptance.data(), c.receptance.data(), sizeof(cd) * 3), 0) << f;
+    EXPECT_EQ(std::memcmp(a.receptance.data(), b.receptance.data(), sizeof(cd) * 3), 0) << f;
+  }
+  // Other options, another entry: a different load DOF is not served the first basis.
+  ro.load_dofs = {6 * 7 + 1};
+  const ReducedModel other(s, modes, ro, &store);
+  EXPECT_EQ(store.stats().hits, 1);
+  EXPECT_EQ(store.stats().writes, 2);
 }
 
 }  // namespace solve_modal_cache_test

@@ -197,7 +197,8 @@ PhasingInput Input(const FePhasingSettings& a) {
 FePhasingResult RunFePhasingStep(const FePhasingSettings& s, AnalysisContext& c) {
   c.progress.Stage("analysis phasing '" + s.name + "' on mesh " + s.mesh);
   const LoadedModel& lm = c.models.Loaded(s.mesh);
-  return RunFePhasing(s, c.models.Fe(s.mesh, c.progress), lm.loaded.mesh, lm.points, c.progress);
+  return RunFePhasing(s, c.models.Fe(s.mesh, c.progress), lm.loaded.mesh, lm.points, c.progress,
+                      c.models.modes().store());
 }
 
 void PresentFePhasing(const FePhasingSettings& s, const FePhasingResult& res, Presentation& p) {
