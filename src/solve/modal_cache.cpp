@@ -117,6 +117,25 @@ void AddSystem(ContentHasher& h, const StructuralSystem& system, double referenc
   }
 }
 
+// build() through the store: the entry under key() when `load` accepts its bytes, else built and
+// kept there as save(value). No store: built.
+template <typename T, typename KeyFn, typename BuildFn, typename SaveFn, typename LoadFn>
+T ThroughStore(ContentStore* store, bool* hit, KeyFn key_fn, BuildFn build, SaveFn save,
+               LoadFn load) {
+  if (hit) *hit = false;
+  if (!store) return build();
+  const std::string key = key_fn();
+  if (const std::optional<std::string> bytes = store->Get(key)) {
+    if (std::optional<T> value = load(*bytes)) {
+      if (hit) *hit = true;
+      return std::move(*value);
+    }
+  }
+  T value = build();
+  store->Put(key, save(value));
+  return value;
+}
+
 void AddMatrix(ContentHasher& h, const Eigen::MatrixXd& m) {
   h.Add(static_cast<std::int64_t>(m.rows()));
   h.Add(static_cast<std::int64_t>(m.cols()));
@@ -188,18 +207,9 @@ std::optional<ModalResult> DeserializeModes(const std::string& bytes) {
 
 ModalResult CachedModes(ContentStore* store, const StructuralSystem& system,
                         const ModalOptions& options, bool* hit) {
-  if (hit) *hit = false;
-  if (!store) return ComputeModes(system, options);
-  const std::string key = ModalCacheKey(system, options);
-  if (const std::optional<std::string> bytes = store->Get(key)) {
-    if (std::optional<ModalResult> m = DeserializeModes(*bytes)) {
-      if (hit) *hit = true;
-      return std::move(*m);
-    }
-  }
-  ModalResult m = ComputeModes(system, options);
-  store->Put(key, SerializeModes(m));
-  return m;
+  return ThroughStore<ModalResult>(
+      store, hit, [&] { return ModalCacheKey(system, options); },
+      [&] { return ComputeModes(system, options); }, SerializeModes, DeserializeModes);
 }
 
 namespace {
@@ -255,14 +265,10 @@ std::optional<ReducedBasis> DeserializeBasis(const std::string& bytes) {
 ReducedBasis CachedReducedBasis(ContentStore* cache, const StructuralSystem& system,
                                 const DofPartition& dofs, const ModalResult& modes,
                                 const ReductionOptions& options) {
-  if (!cache) return BuildReducedBasis(system, dofs, modes, options);
-  const std::string key = ReducedBasisKey(system, modes, options);
-  if (const std::optional<std::string> bytes = cache->Get(key)) {
-    if (std::optional<ReducedBasis> b = DeserializeBasis(*bytes)) return std::move(*b);
-  }
-  ReducedBasis b = BuildReducedBasis(system, dofs, modes, options);
-  cache->Put(key, SerializeBasis(b));
-  return b;
+  return ThroughStore<ReducedBasis>(
+      cache, nullptr, [&] { return ReducedBasisKey(system, modes, options); },
+      [&] { return BuildReducedBasis(system, dofs, modes, options); }, SerializeBasis,
+      DeserializeBasis);
 }
 
 }  // namespace nvh

@@ -19,6 +19,9 @@ namespace {
 // When w^2 comes this close (relative) to an eigenvalue of the spring-reference reduced matrix,
 // the Woodbury form loses digits to cancellation; that frequency is solved densely instead.
 constexpr double kNearPole = 1e-8;
+// Below this reciprocal condition number of A's eigenvector matrix the diagonal form is not used
+// (rounding in the reduced response then grows by up to 1e6, to ~1e-10 relative): Schur instead.
+constexpr double kDiagonalRcond = 1e-6;
 
 bool SameRequest(const FrfRequest& a, const FrfRequest& b) {
   return a.input_dofs == b.input_dofs && a.output_dofs == b.output_dofs &&
@@ -37,11 +40,16 @@ struct ReducedModel::Impl {
   const StructuralSystem& system;
   DofPartition dofs;
   ReducedBasis basis;
-  std::vector<int> spring_dofs;      // free indices of the springs' DOFs
-  std::vector<int> spring_local;     // free index -> position in spring_dofs, or -1
-  Eigen::MatrixXd bt;                // B^T: V rows at the springs' DOFs (r x m)
-  Eigen::MatrixXcd s_ref;            // spring matrix at the reference frequency (r x r)
-  Eigen::MatrixXcd q, t;             // Schur factors of A
+  std::vector<int> spring_dofs;   // free indices of the springs' DOFs
+  std::vector<int> spring_local;  // free index -> position in spring_dofs, or -1
+  Eigen::MatrixXd bt;             // B^T: V rows at the springs' DOFs (r x m)
+  Eigen::MatrixXcd s_ref;         // spring matrix at the reference frequency (r x r)
+  // A = Q T Q^-1 with A = K_r + i K_eta,r + B^T S_ref B. Diagonal: Q A's eigenvectors, T its
+  // eigenvalues (a line then costs O(m r^2) instead of the triangular solves' O(m^2 r)); used
+  // when Q is well conditioned, which the M-orthonormal modes make the rule. Otherwise the Schur
+  // factors: Q unitary, T upper triangular, Q^-1 = Q^H.
+  Eigen::MatrixXcd q, q_inv, t;
+  bool diagonal = false;
   Eigen::MatrixXcd qh_b, bt_q;       // Q^H B (m x r), B^T Q (r x m)
   Eigen::MatrixXcd ke_cf_q, m_cf_q;  // (K + i K_eta)_cf V Q, M_cf V Q
   Eigen::MatrixXcd c_cf_q;           // C_cf V Q (viscous dampers only)
@@ -76,18 +84,48 @@ struct ReducedModel::Impl {
     s_ref = SpringMatrix(SpringEntries(s, modes.reference_frequency_hz));
     const Eigen::MatrixXcd a =
         basis.kr.cast<std::complex<double>>() + kI * basis.er + bt.transpose() * s_ref * bt;
-    if (m > 0) {
-      Eigen::ComplexSchur<Eigen::MatrixXcd> schur(a);
-      if (schur.info() != Eigen::Success)
-        throw SolveError("reduced model: Schur decomposition failed");
-      q = schur.matrixU();
-      t = schur.matrixT();
-    }
-    qh_b = q.adjoint() * bt.transpose();
+    if (m > 0) Factor(a, options.diagonalise);
+    qh_b = q_inv * bt.transpose();
     bt_q = bt * q;
     ke_cf_q = (basis.k_cf_v.cast<std::complex<double>>() + kI * basis.e_cf_v) * q;
     m_cf_q = basis.m_cf_v * q;
     if (basis.viscous) c_cf_q = basis.c_cf_v * q;
+  }
+
+  void Factor(const Eigen::MatrixXcd& a, bool try_diagonal) {
+    if (try_diagonal) {
+      const Eigen::ComplexEigenSolver<Eigen::MatrixXcd> eig(a);
+      if (eig.info() != Eigen::Success) return FactorSchur(a);
+      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(eig.eigenvectors());
+      if (lu.rcond() >= kDiagonalRcond) {
+        q = eig.eigenvectors();
+        q_inv = lu.inverse();
+        t = eig.eigenvalues().asDiagonal();
+        diagonal = true;
+        return;
+      }
+    }
+    FactorSchur(a);
+  }
+
+  void FactorSchur(const Eigen::MatrixXcd& a) {
+    const Eigen::ComplexSchur<Eigen::MatrixXcd> schur(a);
+    if (schur.info() != Eigen::Success)
+      throw SolveError("reduced model: Schur decomposition failed");
+    q = schur.matrixU();
+    q_inv = q.adjoint();
+    t = schur.matrixT();
+  }
+
+  // (T - w^2 I)^-1 rhs.
+  Eigen::MatrixXcd ShiftedSolve(double w, const Eigen::MatrixXcd& rhs) const {
+    if (diagonal) {
+      const Eigen::VectorXcd inv = (t.diagonal().array() - w * w).inverse();
+      return inv.asDiagonal() * rhs;
+    }
+    Eigen::MatrixXcd ts = t;
+    ts.diagonal().array() -= w * w;
+    return ts.triangularView<Eigen::Upper>().solve(rhs);
   }
 
   // Free-free spring stamps on the springs' DOFs (r x r).
@@ -115,7 +153,7 @@ struct ReducedModel::Impl {
       for (int i = 0; i < dofs.free_count(); ++i)
         p->fr.rightCols(nl - nin) += v.row(i).transpose() * f.row(i);
     }
-    p->qh_f = q.adjoint() * p->fr;
+    p->qh_f = q_inv * p->fr;
     p->c_q =
         Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(request.output_dofs.size()), v.cols());
     for (size_t o = 0; o < request.output_dofs.size(); ++o) {
@@ -131,14 +169,11 @@ struct ReducedModel::Impl {
   // z with q z = the reduced response; empty when w^2 is too close to a pole of A.
   bool SolveSchur(double w, const Eigen::MatrixXcd& ds, const Prepared& p,
                   Eigen::MatrixXcd& z) const {
-    Eigen::MatrixXcd ts = t;
-    ts.diagonal().array() -= w * w;
     const double scale = t.diagonal().cwiseAbs().maxCoeff() + w * w;
-    if (ts.diagonal().cwiseAbs().minCoeff() < kNearPole * scale) return false;
-    const auto tri = ts.triangularView<Eigen::Upper>();
-    z = tri.solve(p.qh_f);
+    if ((t.diagonal().array() - w * w).abs().minCoeff() < kNearPole * scale) return false;
+    z = ShiftedSolve(w, p.qh_f);
     if (ds.size() == 0) return true;
-    const Eigen::MatrixXcd y_b = tri.solve(qh_b);
+    const Eigen::MatrixXcd y_b = ShiftedSolve(w, qh_b);
     const Eigen::MatrixXcd k = Eigen::MatrixXcd::Identity(ds.rows(), ds.cols()) + bt_q * y_b * ds;
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(k);
     if (!(lu.rcond() >= kSingularRcond)) return false;
@@ -159,7 +194,7 @@ struct ReducedModel::Impl {
                        " Hz: the reduced dynamic stiffness is singular; check for an unsupported "
                        "rigid-body motion (missing fixed points or connections)");
     }
-    return q.adjoint() * lu.solve(p.fr);
+    return q_inv * lu.solve(p.fr);
   }
 };
 
@@ -172,6 +207,9 @@ int ReducedModel::basis_size() const {
 }
 int ReducedModel::residual_count() const {
   return impl_->basis.residuals;
+}
+bool ReducedModel::diagonal_form() const {
+  return impl_->diagonal;
 }
 
 FrfResult ReducedModel::Solve(double frequency_hz, const FrfRequest& request) const {

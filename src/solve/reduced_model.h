@@ -33,6 +33,10 @@ struct ReductionOptions {
   // Residual vectors also at every DOF a viscous damper (system.viscous_damping) touches. Off for
   // a distributed (e.g. Rayleigh) damping matrix, which touches every DOF: it is then projected.
   bool damper_residuals = true;
+  // Per-line solves in A's eigenvector basis when it is well conditioned (O(m r^2) per line, m
+  // basis vectors, r spring DOFs); false: always the Schur form (O(m^2 r)), the reference the
+  // tests compare against. Same results to rounding (about 1e-12 relative).
+  bool diagonalise = true;
 };
 
 class ReducedModel final : public FrequencyResponseSolver {
@@ -56,6 +60,7 @@ class ReducedModel final : public FrequencyResponseSolver {
 
   int basis_size() const;      // modes + residual vectors kept
   int residual_count() const;  // residual vectors kept
+  bool diagonal_form() const;  // per-line solves in A's eigenvector basis (ReductionOptions)
 
  private:
   Eigen::MatrixXcd SolveReduced(double frequency_hz, const FrfRequest& request,

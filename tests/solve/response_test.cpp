@@ -134,6 +134,45 @@ TEST(SolveResponse, ReducedMatchesDirectWithFdSpringsAndHysteresis) {
   }
 }
 
+// Second method for the per-line solves: the diagonal (eigenvector) form against the Schur form
+// on the same basis, with the model's own springs and with other laws. Both solve the same
+// reduced system backward-stably, so they differ by rounding (1e-16) times the eigenvector
+// matrix's condition (rcond >= 1e-6 is required for the diagonal form, typically near 1 here)
+// times the system's own condition near a resonance (about 1 / eta = 50): 1e-9 norm-wise bounds
+// that with margin and would catch any algebra slip (those show as O(1) differences).
+TEST(SolveResponse, DiagonalAndSchurFormsAgree) {
+  const StructuralSystem s = LatticeWithMounts();
+  ModalOptions mo;
+  mo.max_frequency_hz = 180;
+  mo.reference_frequency_hz = 5;
+  const ModalResult modes = ComputeModes(s, mo);
+  FrfRequest req;
+  req.input_dofs = {200, 576};
+  req.output_dofs = {200, 303, 576, 413};
+  req.support_dofs = {0, 1, 24};
+  ReductionOptions diag{req.input_dofs}, schur{req.input_dofs};
+  schur.diagonalise = false;
+  const ReducedModel a(s, modes, diag), b(s, modes, schur);
+  ASSERT_TRUE(a.diagonal_form());
+  ASSERT_FALSE(b.diagonal_form());
+  std::vector<StiffnessLawPtr> stiffer_laws(s.fd_springs.size());
+  for (auto& law : stiffer_laws) law = std::make_shared<ConstantStiffness>(3e6, 0.2);
+  double worst = 0;
+  for (double f : FrequencyGrid(5, 120, 0.5)) {
+    for (const bool own_laws : {true, false}) {
+      const FrfResult ra = own_laws ? a.Solve(f, req) : a.Solve(f, req, stiffer_laws);
+      const FrfResult rb = own_laws ? b.Solve(f, req) : b.Solve(f, req, stiffer_laws);
+      worst = std::max(worst, (ra.receptance - rb.receptance).norm() / rb.receptance.norm());
+      worst =
+          std::max(worst, (ra.support_force - rb.support_force).norm() / rb.support_force.norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  const Eigen::MatrixXcd loads = Eigen::MatrixXcd::Random(s.dof_count, 2);
+  const Eigen::MatrixXcd ua = a.Displacements(47.5, loads), ub = b.Displacements(47.5, loads);
+  EXPECT_LT((ua - ub).norm() / ub.norm(), 1e-9);
+}
+
 TEST(SolveResponse, StaticSupportForcesBalanceTheLoad) {
   const int nx = 12, ny = 12;
   StructuralSystem s =
