@@ -34,6 +34,7 @@ struct FeTimes {
   int dofs = 0;
   int modes = 0;
   double assembly_s = 0, eigen_s = 0, reduction_s = 0, sweep_s = 0, rss_mb = 0;
+  ModalStatistics stats;  // the eigen solve's split (factorisations, Lanczos)
 };
 
 // A spring whose stiffness rises with frequency, with k11 != k12 (an element with mass).
@@ -108,6 +109,7 @@ FeTimes BenchFe(const fs::path& mesh_file, double max_frequency_hz, double step_
   const ModalResult modes = ComputeModes(model.system, mo);
   t.eigen_s = SecondsSince(t0);
   t.modes = static_cast<int>(modes.frequencies_hz.size());
+  t.stats = modes.stats;
   FrfRequest req;
   for (int i = 0; i < 20; ++i)
     req.output_dofs.push_back(6 * model.point_node.at("r" + std::to_string(i)) + 2);
@@ -281,6 +283,11 @@ int RunFeBench(const BenchOptions& options) {
     std::printf("%s,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.0f\n", f.filename().c_str(), t.dofs, t.modes,
                 t.assembly_s, t.eigen_s, t.reduction_s, t.sweep_s, t.sweep_s / t.eigen_s, t.rss_mb);
     std::fflush(stdout);
+    std::printf(
+        "%s eigen split: %d slices, %d factorisations (%.3f s), %d operator "
+        "applications in Lanczos (%.3f s)\n",
+        f.filename().c_str(), t.stats.slices, t.stats.factorisations, t.stats.factor_seconds,
+        t.stats.operator_applications, t.stats.lanczos_seconds);
     runs.push_back(t);
   }
   if (runs.size() == 2 && runs[1].dofs > runs[0].dofs) {

@@ -12,6 +12,7 @@
 
 #include "core/constants.h"
 #include "core/error.h"
+#include "core/parallel.h"
 #include "solve/dof_partition.h"
 #include "solve/modes_internal.h"
 #include "solve/sparse_factor.h"
@@ -177,7 +178,12 @@ class Slicer {
   }
 
  private:
+  struct SliceJob {
+    double lower, upper;
+    int expected;  // modes in (lower, upper], from the counts
+  };
   void InteriorSlice(double lower, double upper, int expected, EigenPairs& all);
+  void SolveSlices(const std::vector<SliceJob>& jobs, EigenPairs& all);
 
   const StructuralSystem& system_;
   const DofPartition& dofs_;
@@ -209,6 +215,30 @@ void Slicer::InteriorSlice(double lower, double upper, int expected, EigenPairs&
                    " modes between " + std::to_string(std::sqrt(std::max(lower, 0.0)) / kTwoPi) +
                    " and " + std::to_string(std::sqrt(upper) / kTwoPi) +
                    " Hz that the factorisation counts; try a smaller slice_size");
+}
+
+// The interior slices depend on each other only through their bounds, which the counts fixed:
+// each is solved on its own core with its own factorisation (a Slicer of its own), the same
+// shift and the same Lanczos settings as one after another would use, so the modes are the same
+// bytes for any thread count. Statistics are summed (the seconds over all threads).
+void Slicer::SolveSlices(const std::vector<SliceJob>& jobs, EigenPairs& all) {
+  std::vector<EigenPairs> parts(jobs.size());
+  std::vector<ModalStatistics> part_stats(jobs.size());
+  ParallelFor(jobs.size(), SweepThreads(), [&](size_t i) {
+    Slicer worker(system_, dofs_, pencil_, options_, part_stats[i]);
+    parts[i].vectors.resize(dofs_.free_count(), 0);
+    worker.InteriorSlice(jobs[i].lower, jobs[i].upper, jobs[i].expected, parts[i]);
+  });
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    std::vector<int> columns(static_cast<size_t>(parts[i].values.size()));
+    std::iota(columns.begin(), columns.end(), 0);
+    AppendPairs(parts[i], columns, all);
+    stats_.slices += part_stats[i].slices;
+    stats_.factorisations += part_stats[i].factorisations;
+    stats_.operator_applications += part_stats[i].operator_applications;
+    stats_.factor_seconds += part_stats[i].factor_seconds;
+    stats_.lanczos_seconds += part_stats[i].lanczos_seconds;
+  }
 }
 
 EigenPairs Slicer::Run(double lambda_max, double& sigma0) {
@@ -244,6 +274,7 @@ EigenPairs Slicer::Run(double lambda_max, double& sigma0) {
   ++stats_.slices;
   int below = take;
   double width = lower - std::min(first.values[0], 0.0);
+  std::vector<SliceJob> jobs;  // the interior slices, bounded by counts alone
   int last_count = take;
   while (below < total) {
     double upper = std::min(lambda_max, lower + width * slice / std::max(last_count, 1));
@@ -260,12 +291,13 @@ EigenPairs Slicer::Run(double lambda_max, double& sigma0) {
       n_upper = upper >= lambda_max ? total : Count(upper);
     }
     const int inside = n_upper - below;
-    if (inside > 0) InteriorSlice(lower, upper, inside, all);
+    if (inside > 0) jobs.push_back({lower, upper, inside});
     width = upper - lower;
     last_count = std::max(inside, 1);
     lower = upper;
     below = n_upper;
   }
+  SolveSlices(jobs, all);
   if (all.values.size() != total) {
     throw SolveError("eigen solver: found " + std::to_string(all.values.size()) + " modes below " +
                      std::to_string(std::sqrt(lambda_max) / kTwoPi) +
