@@ -54,6 +54,9 @@ function(nvh_precompile target)
   endif()
 endfunction()
 find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
+# CBLAS (Debian's libblas alternative, OpenBLAS pthreads from tools/setup.sh) for the tall dense
+# products of the reduced bases (solve/reduced_basis.cpp only).
+find_package(BLAS REQUIRED)
 find_package(spectra REQUIRED)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)

@@ -21,5 +21,5 @@ add_library(nvh_solve STATIC
 )
 target_link_libraries(nvh_solve
   PUBLIC nvh_core nvh_model Eigen3::Eigen
-  PRIVATE nvh_warnings SuiteSparse::CHOLMOD SuiteSparse::UMFPACK Spectra::Spectra)
+  PRIVATE nvh_warnings SuiteSparse::CHOLMOD SuiteSparse::UMFPACK Spectra::Spectra BLAS::BLAS)
 nvh_precompile(nvh_solve)

@@ -10,8 +10,9 @@
 namespace nvh {
 namespace {
 
-// Bumped whenever ModalResult, the byte layout below or the key's contents change.
-constexpr std::int64_t kFormatVersion = 1;
+// Bumped whenever ModalResult, the byte layout below, the key's contents or the numerics of a
+// cached computation change (2: the reduced bases' dense products moved to BLAS).
+constexpr std::int64_t kFormatVersion = 2;
 
 void AddSparse(ContentHasher& h, const SparseMatrixR& m) {
   SparseMatrixR c = m;

@@ -1,3 +1,5 @@
+#include <cblas.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -18,11 +20,38 @@ namespace {
 // 1e-10, far above the ~1e-16 of cancellation noise and far below real residual flexibility.
 constexpr double kDropGram = 1e-20;
 
+// The basis products are tall (free DOFs x a few hundred): OpenBLAS's dgemm runs them on every
+// core. It splits the output, not the sums, so the bytes do not depend on the thread count.
+// c = alpha op(a) b + beta c, op(a) = a^T when `transpose_a`.
+void Gemm(bool transpose_a, double alpha, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+          double beta, Eigen::MatrixXd& c) {
+  const Eigen::Index m = transpose_a ? a.cols() : a.rows(), k = transpose_a ? a.rows() : a.cols();
+  NVH_CHECK(b.rows() == k && c.rows() == m && c.cols() == b.cols(), "gemm shapes differ");
+  if (m == 0 || b.cols() == 0) return;
+  if (k == 0) {
+    c *= beta;
+    return;
+  }
+  cblas_dgemm(CblasColMajor, transpose_a ? CblasTrans : CblasNoTrans, CblasNoTrans,
+              static_cast<int>(m), static_cast<int>(b.cols()), static_cast<int>(k), alpha, a.data(),
+              static_cast<int>(a.rows()), b.data(), static_cast<int>(b.rows()), beta, c.data(),
+              static_cast<int>(c.rows()));
+}
+
+Eigen::MatrixXd AtB(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd c(a.cols(), b.cols());
+  Gemm(true, 1.0, a, b, 0.0, c);
+  return c;
+}
+
 // M-orthogonalises `psi` against the M-orthonormal `phi` (two passes of classical Gram-Schmidt).
 void OrthogonaliseAgainst(const Eigen::MatrixXd& phi, const SparseMatrixR& m,
                           Eigen::MatrixXd& psi) {
   if (phi.cols() == 0) return;
-  for (int pass = 0; pass < 2; ++pass) psi -= phi * (phi.transpose() * (m * psi));
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::MatrixXd mpsi = m * psi;
+    Gemm(false, -1.0, phi, AtB(phi, mpsi), 1.0, psi);
+  }
 }
 
 // M-orthonormal basis of span(psi) from the eigen-decomposition of its Gram matrix.
@@ -123,7 +152,8 @@ Eigen::MatrixXd ResidualVectors(const StructuralSystem& system, const DofPartiti
 }
 
 Eigen::MatrixXd Project(const Eigen::MatrixXd& v, const SparseMatrixR& a) {
-  Eigen::MatrixXd p = v.transpose() * (a * v);
+  const Eigen::MatrixXd av = a * v;
+  Eigen::MatrixXd p = AtB(v, av);
   return 0.5 * (p + p.transpose());
 }
 
@@ -154,7 +184,9 @@ ReducedBasis BuildReducedBasis(const StructuralSystem& s, const DofPartition& do
     if (llt.info() != Eigen::Success) throw SolveError("reduced model: basis is not independent");
     const Eigen::MatrixXd l_inv_t =
         llt.matrixL().solve(Eigen::MatrixXd::Identity(mr.rows(), mr.cols())).transpose();
-    b.v = b.v * l_inv_t;
+    Eigen::MatrixXd scaled(b.v.rows(), b.v.cols());
+    Gemm(false, 1.0, b.v, l_inv_t, 0.0, scaled);
+    b.v.swap(scaled);
   }
   b.kr = Project(b.v, kf);
   b.er = Project(b.v, dofs.FreeBlock(s.damping_stiffness));
