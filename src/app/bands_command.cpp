@@ -79,10 +79,12 @@ double ParseReference(std::string_view text, const std::string& where) {
     if (s == name) return value;
   }
   const auto value = ParseDouble(text);
-  if (!value || *value <= 0.0) {
+  // Levels divide by ref^2: outside [1e-150, 1e150] the square leaves the normal doubles and
+  // every level would print as inf (issue 21).
+  if (!value || !(*value >= 1e-150 && *value <= 1e150)) {
     throw InputError(where, "'" + std::string(text) +
-                                "': expected a positive number or one of spl, accel, g, "
-                                "velocity, force, stiffness, roughness");
+                                "': expected a number from 1e-150 to 1e150 or one of spl, "
+                                "accel, g, velocity, force, stiffness, roughness");
   }
   return *value;
 }
@@ -120,7 +122,9 @@ std::function<int()> SetupBandsCommand(CLI::App& sub) {
   auto opt = std::make_shared<Options>();
   sub.add_option("file", opt->file, "CSV of frequency (Hz) and value rows; header row allowed")
       ->required();
-  sub.add_option("--fraction", opt->flags.fraction, "Band fraction b of 1/b octave (1, 3, 12)")
+  sub.add_option("--fraction", opt->flags.fraction,
+                 "Band fraction b of 1/b octave: an integer from 1 to 48 (IEC 61260-1 base-10 "
+                 "bands; 1, 3 and 12 are the usual ones)")
       ->capture_default_str();
   sub.add_option("--weighting", opt->flags.weighting, "Frequency weighting A, C or Z")
       ->capture_default_str();

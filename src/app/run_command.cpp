@@ -90,6 +90,7 @@ int Run(const RunOptions& opt) {
   ctx.out_root = opt.out;
   ctx.cache = cache.get();
   FigureMaker figures;
+  figures.SetCache(cache.get());
   ctx.figures = &figures;
   try {
     ctx.template_dir = ResourceDir("templates");

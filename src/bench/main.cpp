@@ -63,8 +63,11 @@ int RealMain(int argc, char** argv) {
   BenchOptions options;
   app.add_option("what", what, what_help)->check(CLI::IsMember(names))->capture_default_str();
   app.add_option("--max-frequency", options.max_frequency_hz, "Eigen solve limit of fe (Hz)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--step", options.step_hz, "Sweep resolution of fe (Hz)")->capture_default_str();
+  app.add_option("--step", options.step_hz, "Sweep resolution of fe (Hz)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--scenario", options.scenario, "Scenario for structure_borne_noise")
       ->capture_default_str();
   try {

@@ -38,6 +38,7 @@ Pass RunAll(const std::vector<fs::path>& files, const fs::path& out, ContentStor
   RunContext ctx;
   ctx.out_root = out;
   FigureMaker figures;
+  figures.SetCache(&cache);
   ctx.figures = &figures;
   ctx.template_dir = ResourceDir("templates");
   ctx.cache = &cache;

@@ -3,6 +3,8 @@
 #include <xxhash.h>
 
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 
@@ -51,6 +53,19 @@ std::string ContentHasher::Hex128() const {
 
 std::uint64_t Checksum64(const void* data, size_t size) {
   return XXH3_64bits(data, size);
+}
+
+const std::string& ExecutableFingerprint() {
+  static const std::string fingerprint = [] {
+    std::ifstream in("/proc/self/exe", std::ios::binary);
+    if (!in) return std::string();
+    const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (bytes.empty()) return std::string();
+    ContentHasher h;
+    h.Add(std::string_view(bytes));
+    return h.Hex128();
+  }();
+  return fingerprint;
 }
 
 }  // namespace nvh

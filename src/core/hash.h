@@ -43,4 +43,9 @@ class ContentHasher {
 // XXH3 64-bit digest of a buffer (entry checksums).
 std::uint64_t Checksum64(const void* data, size_t size);
 
+// 32 hex digits of the running executable's own bytes (/proc/self/exe), read once: part of every
+// cache key, so that a rebuilt nvhreport never takes an entry another build computed. Empty when
+// the executable cannot be read (callers then cache nothing).
+const std::string& ExecutableFingerprint();
+
 }  // namespace nvh

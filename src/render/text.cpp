@@ -109,7 +109,7 @@ GlyphAtlas FontLibrary::Impl::Build(int face_index, int size, int key) {
 
 FontLibrary::FontLibrary(const std::string& font_dir) : impl_(std::make_unique<Impl>()) {
   if (FT_Init_FreeType(&impl_->library) != 0) throw InputError("FreeType", "initialisation failed");
-  const char* files[2] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf"};
+  const char* const* files = kDejaVuFiles;
   for (int i = 0; i < 2; ++i) {
     const std::string path = (std::filesystem::path(font_dir) / files[i]).string();
     if (FT_New_Face(impl_->library, path.c_str(), 0, &impl_->faces[i]) != 0) {

@@ -32,10 +32,14 @@ struct GlyphAtlas {
   const Glyph& Find(char32_t c) const;
 };
 
+// Debian's fonts-dejavu-core, and the two faces every figure uses.
+inline constexpr char kDejaVuDir[] = "/usr/share/fonts/truetype/dejavu";
+inline constexpr const char* kDejaVuFiles[2] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf"};
+
 class FontLibrary {
  public:
   // Loads DejaVu Sans and DejaVu Sans Bold from `font_dir`. Throws InputError when missing.
-  explicit FontLibrary(const std::string& font_dir = "/usr/share/fonts/truetype/dejavu");
+  explicit FontLibrary(const std::string& font_dir = kDejaVuDir);
   ~FontLibrary();
   FontLibrary(const FontLibrary&) = delete;
   FontLibrary& operator=(const FontLibrary&) = delete;

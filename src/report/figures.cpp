@@ -4,14 +4,21 @@
 #include <cctype>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <optional>
 #include <type_traits>
 #include <variant>
 
 #include "core/error.h"
+#include "core/file_read.h"
+#include "core/hash.h"
+#include "core/paths.h"
 #include "core/png.h"
 #include "render/figure_data.h"
 #include "render/renderer.h"
+#include "render/text.h"
 #include "render/webp_codec.h"
 #include "report/report.h"
 
@@ -114,6 +121,7 @@ double SetDisplayShape(ShapeFigureRequest& s, std::vector<std::complex<double>> 
 
 struct FigureMaker::Impl {
   std::unique_ptr<Renderer> renderer;
+  std::string render_inputs;  // RenderInputsDigest, once
   Renderer& Get() {
     if (!renderer) renderer = std::make_unique<Renderer>();
     return *renderer;
@@ -228,6 +236,96 @@ void FigureMaker::Shape(const Mesh& mesh, const ShapeFigureRequest& request,
   figures->push_back({rel, request.caption, data_rel});
 }
 
+std::string FigureMaker::RenderInputsDigest() {
+  if (!impl_->render_inputs.empty()) return impl_->render_inputs;
+  ContentHasher h;
+  h.Add(std::string_view("nvhreport render inputs"));
+  h.Add(std::string_view(ExecutableFingerprint()));
+  Renderer& r = impl_->Get();
+  h.Add(std::string_view(r.RendererString()));
+  h.Add(std::string_view(r.VersionString()));
+  std::vector<std::filesystem::path> shaders;
+  for (const auto& e : std::filesystem::directory_iterator(ResourceDir("shaders")))
+    if (e.is_regular_file()) shaders.push_back(e.path());
+  std::sort(shaders.begin(), shaders.end());
+  for (const auto& p : shaders) {
+    h.Add(std::string_view(p.filename().string()));
+    h.Add(std::string_view(ReadWholeFile(p, "cannot read shader")));
+  }
+  for (const char* font : kDejaVuFiles)
+    h.Add(std::string_view(
+        ReadWholeFile(std::filesystem::path(kDejaVuDir) / font, "font missing or unreadable")));
+  impl_->render_inputs = h.Hex128();
+  return impl_->render_inputs;
+}
+
+namespace {
+
+std::string AnimationKey(const std::string& render_inputs, const OdsAnimation& a, int width,
+                         int height) {
+  ContentHasher h;
+  h.Add(std::string_view("nvhreport ods animation v1"));
+  h.Add(std::string_view(render_inputs));
+  h.Add(width);
+  h.Add(height);
+  const Mesh& m = *a.mesh;
+  h.Add(static_cast<std::int64_t>(m.nodes.size()));
+  h.Bytes(m.nodes.data(), m.nodes.size() * sizeof(Vec3));
+  h.Add(static_cast<std::int64_t>(m.triangles.size()));
+  h.Bytes(m.triangles.data(), m.triangles.size() * sizeof(m.triangles[0]));
+  h.Add(m.triangle_part);
+  h.Add(static_cast<std::int64_t>(m.part_names.size()));
+  for (const std::string& p : m.part_names) h.Add(std::string_view(p));
+  h.Add(static_cast<std::int64_t>(a.shape.size()));
+  h.Bytes(a.shape.data(), a.shape.size() * sizeof(a.shape[0]));
+  h.Add(a.frequency_hz);
+  h.Add(std::string_view(a.case_name));
+  return h.Hex128();
+}
+
+// The encoded animation and its stills as one payload: a count, then each blob's size and bytes.
+std::string PackBlobs(const EncodedOdsAnimation& enc) {
+  std::string out;
+  auto put = [&](const std::vector<std::uint8_t>& b) {
+    const std::uint64_t n = b.size();
+    out.append(reinterpret_cast<const char*>(&n), sizeof n);
+    out.append(reinterpret_cast<const char*>(b.data()), b.size());
+  };
+  const std::uint64_t count = enc.stills.size();
+  out.append(reinterpret_cast<const char*>(&count), sizeof count);
+  put(enc.animation);
+  for (const auto& s : enc.stills) put(s);
+  return out;
+}
+
+std::optional<EncodedOdsAnimation> UnpackBlobs(const std::string& bytes) {
+  size_t pos = 0;
+  auto get_u64 = [&](std::uint64_t& v) {
+    if (bytes.size() - pos < sizeof v) return false;
+    std::memcpy(&v, bytes.data() + pos, sizeof v);
+    pos += sizeof v;
+    return true;
+  };
+  auto get = [&](std::vector<std::uint8_t>& b) {
+    std::uint64_t n = 0;
+    if (!get_u64(n) || n > bytes.size() - pos) return false;
+    b.assign(bytes.begin() + static_cast<std::ptrdiff_t>(pos),
+             bytes.begin() + static_cast<std::ptrdiff_t>(pos + n));
+    pos += n;
+    return true;
+  };
+  EncodedOdsAnimation enc;
+  std::uint64_t count = 0;
+  if (!get_u64(count) || count > 10000 || !get(enc.animation)) return std::nullopt;
+  enc.stills.resize(count);
+  for (auto& s : enc.stills)
+    if (!get(s)) return std::nullopt;
+  if (pos != bytes.size()) return std::nullopt;
+  return enc;
+}
+
+}  // namespace
+
 ReportAnimation FigureMaker::Animation(const Mesh& mesh, const ShapeFigureRequest& request,
                                        const std::filesystem::path& scenario_dir) {
   OdsAnimation anim;
@@ -240,12 +338,27 @@ ReportAnimation FigureMaker::Animation(const Mesh& mesh, const ShapeFigureReques
       anim.shape[i][k] = request.shape.empty()
                              ? std::complex<double>(request.displacement[3 * i + k])
                              : request.shape[3 * i + k];
-  std::vector<Image> frames;
-  {  // the GL context is shared; the encoding below runs outside its lock
+  constexpr int kWidth = 960, kHeight = 540;
+  std::string key;
+  if (cache_ && !ExecutableFingerprint().empty()) {
     std::lock_guard<std::mutex> lock(mutex_);
-    frames = impl_->Get().RenderOdsFrames(anim, 960, 540);
+    key = AnimationKey(RenderInputsDigest(), anim, kWidth, kHeight);
   }
-  const EncodedOdsAnimation enc = EncodeOdsAnimation(frames);
+  std::optional<EncodedOdsAnimation> cached;
+  if (!key.empty())
+    if (const std::optional<std::string> bytes = cache_->Get(key)) cached = UnpackBlobs(*bytes);
+  EncodedOdsAnimation enc;
+  if (cached) {
+    enc = std::move(*cached);
+  } else {
+    std::vector<Image> frames;
+    {  // the GL context is shared; the encoding below runs outside its lock
+      std::lock_guard<std::mutex> lock(mutex_);
+      frames = impl_->Get().RenderOdsFrames(anim, kWidth, kHeight);
+    }
+    enc = EncodeOdsAnimation(frames);
+    if (!key.empty()) cache_->Put(key, PackBlobs(enc));
+  }
   const std::string stem = Slug(request.name);
   ReportAnimation out;
   out.caption = request.animation_caption.empty() ? request.caption : request.animation_caption;

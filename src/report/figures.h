@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/content_store.h"
 #include "mesh/mesh.h"
 #include "render/charts.h"
 #include "report/report.h"
@@ -105,10 +106,17 @@ class FigureMaker {
   // "GL_RENDERER / GL_VERSION" of the context (creates it if needed).
   std::string RendererInfo();
 
+  // Where animations (their frames and encodings, the costliest figures) are kept between runs,
+  // keyed by everything they are drawn from: the executable, GL renderer and version, shader and
+  // font files, the mesh, the shape, the title texts and the size. Null (the default): none.
+  void SetCache(ContentStore* cache) { cache_ = cache; }
+
  private:
+  std::string RenderInputsDigest();  // caller holds mutex_
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::mutex mutex_;
+  ContentStore* cache_ = nullptr;
 };
 
 }  // namespace nvh

@@ -88,6 +88,7 @@ class Reader {
 // springs' DOFs and real stiffness at `reference_hz`.
 void AddSystem(ContentHasher& h, const StructuralSystem& system, double reference_hz) {
   h.Add(std::string_view(SoftwareVersion()));
+  h.Add(std::string_view(ExecutableFingerprint()));
   h.Add(system.dof_count);
   AddSparse(h, system.stiffness);
   AddSparse(h, system.mass);
@@ -124,7 +125,7 @@ template <typename T, typename KeyFn, typename BuildFn, typename SaveFn, typenam
 T ThroughStore(ContentStore* store, bool* hit, KeyFn key_fn, BuildFn build, SaveFn save,
                LoadFn load) {
   if (hit) *hit = false;
-  if (!store) return build();
+  if (!store || ExecutableFingerprint().empty()) return build();
   const std::string key = key_fn();
   if (const std::optional<std::string> bytes = store->Get(key)) {
     if (std::optional<T> value = load(*bytes)) {

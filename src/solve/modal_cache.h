@@ -4,9 +4,10 @@
 // The key covers: the stiffness and mass matrices (pattern and values), the fixed DOFs, the
 // constraints, the node positions (effective masses), every frequency-dependent spring's DOFs and
 // the real parts of its law at the reference frequency (what enters K), every ModalOptions field,
-// the software version and the format version below. It leaves out what the modes do not depend
-// on: the damping matrices and the DOF owners' names. A change to any covered input gives another
-// key, so an entry is never stale; a change elsewhere (a figure key) reuses the entry.
+// the software version, the executable's own fingerprint (core/hash.h: a rebuilt binary never
+// takes another build's entries) and the format version below. It leaves out what the modes do not
+// depend on: the damping matrices and the DOF owners' names. A change to any covered input gives
+// another key, so an entry is never stale; a change elsewhere (a figure key) reuses the entry.
 #pragma once
 
 #include <memory>

@@ -54,6 +54,17 @@ TEST(Scenario, OutOfRangeNamesKeyAndRange) {
   ExpectError("out_of_range.toml", {"out_of_range.toml:5:materials.steel.nu", "out of range"});
 }
 
+// Issue 21: a second analysis of the same name replaced the first in results.json, and names
+// that differ only in characters the figure files cannot hold ("a<b", "a>b") shared figures.
+TEST(Scenario, AnalysisNamesAndTheirFigureFilesAreUnique) {
+  ExpectError("duplicate_analysis_name.toml",
+              {"duplicate_analysis_name.toml:",
+               "analysis[1].name: analysis name 'free' is already used (", "analysis[0])"});
+  ExpectError("clashing_analysis_names.toml",
+              {"analysis[1].name: analysis name 'a>b' gives the same figure file names ('a_b') as "
+               "'a<b'"});
+}
+
 TEST(Scenario, MissingFileIsInputError) {
   ExpectError("nope.toml", {"nope.toml", "not found"});
 }

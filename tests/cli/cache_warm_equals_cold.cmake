@@ -46,8 +46,9 @@ same_tree(cold warm)
 # detected, solved again, and the report does not change.
 file(GLOB_RECURSE entries ${cache}/*.nvhc)
 list(LENGTH entries count)
-if(count EQUAL 0)
-  message(FATAL_ERROR "the cold run left no cache entry in ${cache}")
+if(count LESS 2)
+  message(FATAL_ERROR "the cold run left ${count} cache entries in ${cache}; expected the modes "
+                      "and the animation at least")
 endif()
 foreach(e ${entries})
   file(WRITE ${e} "not a cache entry")

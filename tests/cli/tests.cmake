@@ -18,15 +18,21 @@ nvh_cli_test(failing_scenario_exit_1 1 "unknown_key.toml:6:mesh[0].lenght_unit"
   ${exe} run --quiet --out ${NVH_CLI_OUT}/mixed tests/data/app/unknown_key.toml tests/data/app/good.toml)
 nvh_cli_test(bands_third_octave 0 "overall," ${exe} bands tests/data/acoustics/psd_header.csv --fraction 3 --weighting A)
 nvh_cli_test(bands_bad_fraction 2 "--fraction" ${exe} bands tests/data/acoustics/psd_header.csv --fraction 0)
+# Issue 21: the help says what --fraction accepts; a reference whose square underflows is refused
+# (it printed inf levels with exit 0).
+nvh_cli_test(bands_help_lists_fractions 0 "from 1 to 48" ${exe} bands --help)
+nvh_cli_test(bands_tiny_reference 2 "--ref: '1e-300'" ${exe} bands tests/data/acoustics/psd_header.csv --ref 1e-300)
 # The benchmarks are their own executable; the product has no bench command.
 nvh_cli_test(bench_not_a_product_command 2 "" ${exe} bench)
 set(bench $<TARGET_FILE:nvhreport-bench>)
 nvh_cli_test(bench_help 0 "structure_borne_noise" ${bench} --help)
 nvh_cli_test(bench_unknown_benchmark 2 "" ${bench} noise)
+# Issue 21: a negative frequency limit is a usage error (exit 2) naming the flag, not a failure.
+nvh_cli_test(bench_negative_max_frequency 2 "--max-frequency" ${bench} fe --max-frequency -5)
 
 # The modal-basis cache: warm and damaged-cache reports equal the cold one, byte for byte.
 add_test(NAME cli.cache_warm_equals_cold
-  COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DSCENARIO=tests/data/app/fe_plate.toml
+  COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DSCENARIO=tests/data/app/fe_plate_animated.toml
           -DOUT=${NVH_CLI_OUT}/cache_warm_cold -DWORKDIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_LIST_DIR}/cache_warm_equals_cold.cmake)
 nvh_cli_test(cache_excludes_no_cache 2 "--no-cache" ${exe} run --cache x --no-cache)

@@ -1,11 +1,13 @@
 #include "app/scenario/scenario.h"
 
+#include <map>
 #include <set>
 
 #include "app/analysis_types.h"
 #include "app/scenario/lumped_model_keys.h"
 #include "config/toml_reader.h"
 #include "core/error.h"
+#include "report/figures.h"
 
 namespace nvh {
 namespace {
@@ -118,6 +120,25 @@ ScenarioAnalysis ParseAnalysis(TableReader t, const KeyContext& keys) {
   return a;
 }
 
+// An analysis name keys its results.json section and, through Slug, its figure files: two
+// analyses may share neither the name nor the file names ("a<b" and "a>b" both give "a_b").
+void CheckAnalysisNames(const std::vector<ScenarioAnalysis>& analyses) {
+  std::map<std::string, const ScenarioAnalysis*> by_slug;
+  for (const ScenarioAnalysis& a : analyses) {
+    if (a.name.empty()) continue;
+    const auto [it, fresh] = by_slug.emplace(Slug(a.name), &a);
+    if (fresh) continue;
+    const ScenarioAnalysis& first = *it->second;
+    if (first.name == a.name)
+      throw InputError(a.where + ".name",
+                       "analysis name '" + a.name + "' is already used (" + first.where + ")");
+    throw InputError(a.where + ".name",
+                     "analysis name '" + a.name + "' gives the same figure file names ('" +
+                         Slug(a.name) + "') as '" + first.name + "' (" + first.where +
+                         "); names must differ in their letters, digits, '-' or '_'");
+  }
+}
+
 }  // namespace
 
 Scenario LoadScenario(const fs::path& file) {
@@ -153,6 +174,7 @@ Scenario LoadScenario(const fs::path& file) {
   }
   const KeyContext keys{default_mesh, dir};
   for (auto& at : t.Tables("analysis")) sc.analyses.push_back(ParseAnalysis(at, keys));
+  CheckAnalysisNames(sc.analyses);
   for (auto& ft : t.Tables("figure")) sc.figures.push_back(ParseFigure(ft, default_mesh));
   t.Finish();
 
