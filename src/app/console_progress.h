@@ -10,6 +10,11 @@
 
 namespace nvh {
 
+// `text` with every ASCII control byte (below 0x20, and 0x7f) written as \xNN, so that scenario
+// text (titles, names, file names) cannot move the cursor or recolour the terminal. UTF-8
+// sequences (bytes from 0x80) pass unchanged.
+std::string TerminalSafe(std::string_view text);
+
 class StderrProgress {
  public:
   explicit StderrProgress(bool quiet) : quiet_(quiet), start_(std::chrono::steady_clock::now()) {}

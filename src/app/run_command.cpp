@@ -77,6 +77,13 @@ int Run(const RunOptions& opt) {
   std::vector<std::string> stems;
   for (const auto& f : files) {
     const std::string stem = f.stem().string();
+    if (stem.empty() || stem == "." || stem == "..") {  // issue 21: "Device or resource busy"
+      std::fprintf(stderr,
+                   "nvhreport run: scenario file '%s' gives the report folder name '%s', which "
+                   "cannot be a folder; rename the file\n",
+                   TerminalSafe(f.string()).c_str(), TerminalSafe(stem).c_str());
+      return kExitUsage;
+    }
     if (std::find(stems.begin(), stems.end(), stem) != stems.end()) {
       std::fprintf(stderr, "nvhreport run: two scenarios share the report folder name '%s'\n",
                    stem.c_str());
@@ -121,7 +128,8 @@ int Run(const RunOptions& opt) {
     entries.push_back(o.entry);
     if (!o.entry.ok) {
       ++failed;
-      std::fprintf(stderr, "FAILED %s: %s\n", o.entry.scenario_file.c_str(), o.entry.error.c_str());
+      std::fprintf(stderr, "FAILED %s: %s\n", TerminalSafe(o.entry.scenario_file).c_str(),
+                   TerminalSafe(o.entry.error).c_str());
     }
   }
   try {

@@ -37,6 +37,10 @@ add_test(NAME cli.cache_warm_equals_cold
           -P ${CMAKE_CURRENT_LIST_DIR}/cache_warm_equals_cold.cmake)
 nvh_cli_test(cache_excludes_no_cache 2 "--no-cache" ${exe} run --cache x --no-cache)
 
+# Issue 21: a scenario file whose stem is "." or ".." is a usage error, not a failed rename.
+nvh_cli_test(dot_stem_is_usage_error 2 "cannot be a folder"
+  sh -c "mkdir -p '${NVH_CLI_OUT}/dot_stem' && cp tests/data/app/good.toml '${NVH_CLI_OUT}/dot_stem/..toml' && exec '${exe}' run --no-cache --out '${NVH_CLI_OUT}/dot_stem/out' '${NVH_CLI_OUT}/dot_stem/..toml'")
+
 # Every shipped scenario runs as its own test (MFEM runs its examples the same way).
 file(GLOB NVH_SHIPPED_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml)
 foreach(sc ${NVH_SHIPPED_SCENARIOS})
