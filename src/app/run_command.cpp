@@ -31,7 +31,8 @@ struct RunOptions {
   double cache_size_gb = 4;
 };
 
-// The modal-basis cache of this run, or null (--no-cache, or no folder to put it in).
+// The cache of this run (eigen solves, reduced bases, animations), or null (--no-cache, or no
+// folder to put it in).
 std::unique_ptr<ContentStore> OpenCache(const RunOptions& opt, StderrProgress& printer) {
   if (opt.no_cache) return nullptr;
   const fs::path dir = opt.cache.empty() ? DefaultCacheDir() : fs::path(opt.cache);
@@ -158,8 +159,8 @@ std::function<int()> SetupRunCommand(CLI::App& sub) {
       ->check(CLI::Range(1, 64));
   CLI::Option* cache =
       sub.add_option("--cache", opt->cache,
-                     "Folder of the modal-basis cache (default: $XDG_CACHE_HOME/nvhreport, else "
-                     "~/.cache/nvhreport)");
+                     "Folder of the cache of eigen solves, reduced bases and animations (default: "
+                     "$XDG_CACHE_HOME/nvhreport, else ~/.cache/nvhreport)");
   sub.add_flag("--no-cache", opt->no_cache, "Neither read nor write the cache")->excludes(cache);
   sub.add_option("--cache-size", opt->cache_size_gb,
                  "Cache bound in GiB; least recently used entries go first")
