@@ -12,9 +12,16 @@ if ! command -v node >/dev/null 2>&1; then
   echo "skipped: node not installed"
   exit 77
 fi
-if [ ! -d "$here/node_modules/playwright-core" ]; then
+# The five browser_player tests run side by side under ctest -j and share node_modules/: one
+# installs it while the others wait on the lock (two concurrent `npm ci` runs delete each other's
+# files). The marker is written only after a complete install.
+exec 9>"$here/.npm-install.lock"
+flock 9
+if [ ! -f "$here/node_modules/.nvh-installed" ]; then
   (cd "$here" && npm ci --no-audit --no-fund) || { echo "skipped: npm ci failed"; exit 77; }
+  touch "$here/node_modules/.nvh-installed"
 fi
+exec 9>&-
 # With a report: run.sh --report REPORT_INDEX_HTML OUT_DIR tests a generated report instead.
 if [ "${1:-}" = "--report" ]; then
   exec node "$here/report_test.js" "$2" "${3:-$here/out}"
